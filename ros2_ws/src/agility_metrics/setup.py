@@ -1,0 +1,26 @@
+from setuptools import find_packages, setup
+
+package_name = 'agility_metrics'
+
+setup(
+    name=package_name,
+    version='0.1.0',
+    packages=find_packages(exclude=['test']),
+    data_files=[
+        ('share/ament_index/resource_index/packages', ['resource/' + package_name]),
+        ('share/' + package_name, ['package.xml']),
+
+    ],
+    install_requires=['setuptools'],
+    zip_safe=True,
+    maintainer='agility maintainers',
+    maintainer_email='agility@example.org',
+    description='ROS-free agility-metric functions, data reduction and studies, plus thin metric nodes, recorder, player and the agility command line.',
+    license='Apache-2.0',
+    tests_require=['pytest'],
+    entry_points={
+        'console_scripts': [
+            'agility = agility_metrics.cli.main:main',
+        ],
+    },
+)

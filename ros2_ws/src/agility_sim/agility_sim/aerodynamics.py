@@ -1,0 +1,50 @@
+"""Trimmed aerodynamics: linear C_L(alpha), parabolic polar, speed brake, lift limit.
+
+The load factor is the thesis's N_z = L/W (wind axes). The available load factor is
+min(n_max, C_Lmax q S / W), and N_z never exceeds it. Thrust acts along the body axis at
+alpha, so the total normal force is N = L + T sin(alpha): T sin(alpha) does *not* count in
+the available load factor, but it *does* add to the turn (the equations of motion use N).
+This reproduces both the thesis's point turn rates (McAtee, TA: g sqrt(N_z^2 - 1)/V at the
+lift limit) and its trajectory turns, which need about 0.7 g more normal force than
+q S C_Lmax / W (METRICS.md §4.1, §9 item 9).
+"""
+
+from __future__ import annotations
+
+from typing import NamedTuple
+
+import numpy as np
+
+from agility_sim.aircraft import Aircraft
+
+class AeroState(NamedTuple):
+    """Aerodynamic forces at a trimmed condition (SI)."""
+
+    angle_of_attack_rad: np.ndarray
+    lift_coefficient: np.ndarray
+    drag_coefficient: np.ndarray
+    lift_n: np.ndarray
+    drag_n: np.ndarray
+    table_clamped: np.ndarray
+
+
+def load_factor_limits(ac: Aircraft, dynamic_pressure_pa, mach, weight_n, wing_area_m2):
+    """Available (max, min) normal load factor and whether each is lift-limited."""
+    clmax, _ = ac.cl_max(mach)
+    lift_n = clmax * dynamic_pressure_pa * wing_area_m2 / weight_n
+    n_max = np.minimum(ac.load_factor_max, lift_n)
+    n_min = np.maximum(ac.load_factor_min, -lift_n)
+    return n_max, n_min, lift_n < ac.load_factor_max
+
+
+def trim(ac: Aircraft, dynamic_pressure_pa, mach, load_factor, weight_n, speedbrake,
+         wing_area_m2) -> AeroState:
+    """Lift L = N_z W, alpha from the linear lift curve, drag from the parabolic polar."""
+    cla, c1 = ac.lift_curve_slope_per_rad(mach)
+    cd0, c2 = ac.cd0(mach)
+    k, c3 = ac.induced_drag_factor(mach)
+    cdsb, c4 = ac.speedbrake_cd(mach)
+    qs = dynamic_pressure_pa * wing_area_m2
+    cl = load_factor * weight_n / qs
+    cd = cd0 + k * cl**2 + cdsb * speedbrake
+    return AeroState(cl / cla, cl, cd, qs * cl, qs * cd, c1 | c2 | c3 | c4)

@@ -1,0 +1,231 @@
+"""Aircraft data: a YAML file of tables with explicit units, converted to SI on load.
+
+The file layout is documented in ``aircraft/README.md``. Every problem with a file raises
+:class:`AircraftFileError` naming the file, the field and the allowed range.
+"""
+
+from __future__ import annotations
+
+import math
+import pathlib
+from dataclasses import dataclass
+
+import numpy as np
+import yaml
+
+from agility_sim.errors import AircraftFileError, UnknownNameError
+from agility_sim.tables import Table1D, Table2D
+from agility_sim.units import TO_SI
+
+BUNDLED_DIR = pathlib.Path(__file__).resolve().parent / "aircraft"
+
+
+@dataclass(frozen=True)
+class Aircraft:
+    """An aircraft model in SI units. Tables take Mach, altitude [m], load factor [-]."""
+
+    name: str
+    source: str  #: file the model came from
+    text: str  #: the file's content, recorded into bags
+    wing_area_m2: float
+    weight_n: float
+    engines: int
+    load_factor_max: float
+    load_factor_min: float
+    mach_max: float
+    alpha_max_rad: float
+    lift_curve_slope_per_rad: Table1D  # (mach)
+    cl_max: Table1D  # (mach)
+    cd0: Table1D  # (mach)
+    induced_drag_factor: Table1D  # (mach)
+    speedbrake_cd: Table1D  # (mach)
+    thrust_idle_n: Table2D  # (altitude_m, mach)
+    thrust_mil_n: Table2D
+    thrust_max_n: Table2D
+    tsfc_max_per_s: float  #: fuel flow / thrust at max A/B [1/s] (weight units per s per N)
+    tsfc_mil_per_s: float
+    roll_rate_max_rad_s: Table2D  # (load_factor, mach)
+    roll_capture_time_90_s: Table1D  # (load_factor): time to roll 90 deg and stop, loaded
+    g_onset_max_per_s: float
+    spool_time_s: float  #: idle to max A/B (and back) at the power-rate limit [s]
+    speedbrake_time_s: float  #: stowed to full travel [s]
+
+    @property
+    def wing_loading_pa(self) -> float:
+        """W/S [Pa]."""
+        return self.weight_n / self.wing_area_m2
+
+
+class _Reader:
+    """Validating accessor over the parsed YAML mapping."""
+
+    def __init__(self, data: object, source: str) -> None:
+        if not isinstance(data, dict):
+            raise AircraftFileError(source, "<root>", "expected a mapping of sections")
+        self.data = data
+        self.source = source
+
+    def _get(self, path: str) -> object:
+        node: object = self.data
+        for key in path.split("."):
+            if not isinstance(node, dict) or key not in node:
+                raise AircraftFileError(self.source, path, "missing")
+            node = node[key]
+        return node
+
+    def _fail(self, path: str, problem: str) -> AircraftFileError:
+        return AircraftFileError(self.source, path, problem)
+
+    def _number(self, value: object, path: str, lo: float, hi: float) -> float:
+        if isinstance(value, bool) or not isinstance(value, (int, float)):
+            raise self._fail(path, f"expected a number in [{lo}, {hi}], got {value!r}")
+        v = float(value)
+        if math.isnan(v) or not lo <= v <= hi:
+            raise self._fail(path, f"{v} is outside the allowed range [{lo}, {hi}]")
+        return v
+
+    def _units(self, node: dict, path: str) -> float:
+        units = node.get("units")
+        if units not in TO_SI:
+            raise self._fail(path + ".units", f"unknown units {units!r}; allowed: {sorted(TO_SI)}")
+        return TO_SI[units]
+
+    def quantity(self, path: str, lo: float, hi: float) -> float:
+        """A scalar ``{value: x, units: u}`` converted to SI; range checked in file units."""
+        node = self._get(path)
+        if not isinstance(node, dict):
+            raise self._fail(path, "expected a mapping with 'value' and 'units'")
+        if "value" not in node:
+            raise self._fail(path + ".value", "missing")
+        return self._number(node["value"], path + ".value", lo, hi) * self._units(node, path)
+
+    def scalar(self, path: str, lo: float, hi: float) -> float:
+        """A plain dimensionless number."""
+        return self._number(self._get(path), path, lo, hi)
+
+    def array(self, node: object, path: str, lo: float, hi: float, ndim: int) -> np.ndarray:
+        try:
+            arr = np.asarray(node, dtype=float)
+        except (TypeError, ValueError):
+            raise self._fail(path, f"expected a {ndim}-D list of numbers") from None
+        if arr.ndim != ndim or arr.size == 0:
+            raise self._fail(path, f"expected a non-empty {ndim}-D list of numbers")
+        if np.any(np.isnan(arr)):
+            raise self._fail(path, "contains NaN")
+        if np.any(arr < lo) or np.any(arr > hi):
+            bad = arr[(arr < lo) | (arr > hi)].flat[0]
+            raise self._fail(path, f"value {bad} is outside the allowed range [{lo}, {hi}]")
+        return arr
+
+    def axis(self, path: str, lo: float, hi: float) -> np.ndarray:
+        node = self._get(path)
+        if isinstance(node, dict):
+            values = node.get("values")
+            scale = self._units(node, path)
+        else:
+            values, scale = node, 1.0
+        arr = self.array(values, path, lo, hi, 1)
+        if arr.size > 1 and np.any(np.diff(arr) <= 0):
+            raise self._fail(path, "axis must be strictly increasing")
+        return arr * scale
+
+    def table(self, path: str, shape: tuple[int, ...], lo: float, hi: float) -> np.ndarray:
+        node = self._get(path)
+        if not isinstance(node, dict) or "values" not in node:
+            raise self._fail(path, "expected a mapping with 'values' and 'units'")
+        arr = self.array(node["values"], path + ".values", lo, hi, len(shape))
+        if arr.shape != shape:
+            raise self._fail(path + ".values", f"shape {arr.shape} does not match axes {shape}")
+        return arr * self._units(node, path)
+
+
+def load_aircraft(name_or_path: str) -> Aircraft:
+    """Load a bundled aircraft by name (e.g. ``f99a``) or a YAML file by path."""
+    path = pathlib.Path(name_or_path)
+    if not path.suffix:
+        candidate = BUNDLED_DIR / f"{name_or_path}.yaml"
+        if not candidate.exists():
+            known = [p.stem for p in BUNDLED_DIR.glob("*.yaml")]
+            raise UnknownNameError("aircraft", name_or_path, known)
+        path = candidate
+    source = str(path)
+    try:
+        text = path.read_text()
+    except OSError as exc:
+        raise AircraftFileError(source, "<file>", f"cannot read: {exc.strerror}") from None
+    try:
+        data = yaml.safe_load(text)
+    except yaml.YAMLError as exc:
+        mark = getattr(exc, "problem_mark", None)
+        where = f"line {mark.line + 1}" if mark else "?"
+        raise AircraftFileError(source, "<yaml>", f"not valid YAML ({where})") from None
+    return parse_aircraft(data, source, text)
+
+
+def parse_aircraft(data: object, source: str, text: str = "") -> Aircraft:
+    """Validate a parsed aircraft mapping and build the SI model."""
+    r = _Reader(data, source)
+    name = r._get("name")
+    if not isinstance(name, str):
+        raise AircraftFileError(source, "name", "expected a string")
+    engines = r.scalar("configuration.engines", 1, 8)
+    if engines != int(engines):
+        raise AircraftFileError(source, "configuration.engines", "expected an integer in [1, 8]")
+
+    mach_aero = r.axis("aerodynamics.mach", 0.0, 10.0)
+    n_aero = (mach_aero.size,)
+
+    def aero(field: str, lo: float, hi: float) -> Table1D:
+        return Table1D(mach_aero, r.table(f"aerodynamics.{field}", n_aero, lo, hi))
+
+    alt = r.axis("propulsion.altitude", -2000.0, 100000.0)
+    mach_prop = r.axis("propulsion.mach", 0.0, 10.0)
+    shape_prop = (alt.size, mach_prop.size)
+
+    def thrust(field: str) -> Table2D:
+        return Table2D(alt, mach_prop, r.table(f"propulsion.{field}", shape_prop, 0.0, 1e7))
+
+    n_roll = r.axis("controls.roll_rate_max.load_factor", -20.0, 20.0)
+    m_roll = r.axis("controls.roll_rate_max.mach", 0.0, 10.0)
+    roll = r.table("controls.roll_rate_max", (n_roll.size, m_roll.size), 1e-3, 1000.0)
+    n_cap = r.axis("controls.roll_capture_time_90.load_factor", -20.0, 20.0)
+    cap = r.table("controls.roll_capture_time_90", (n_cap.size,), 1e-3, 100.0)
+
+    ac = Aircraft(
+        name=name,
+        source=source,
+        text=text,
+        wing_area_m2=r.quantity("configuration.wing_area", 1e-3, 1e5),
+        weight_n=r.quantity("configuration.weight", 1e-3, 1e8),
+        engines=int(engines),
+        load_factor_max=r.scalar("configuration.load_factor_max", 1.0, 20.0),
+        load_factor_min=r.scalar("configuration.load_factor_min", -20.0, 0.0),
+        mach_max=r.scalar("configuration.mach_max", 0.1, 10.0),
+        alpha_max_rad=r.quantity("configuration.alpha_max", 1e-3, 90.0),
+        lift_curve_slope_per_rad=aero("lift_curve_slope", 1e-3, 100.0),
+        cl_max=aero("cl_max", 1e-3, 10.0),
+        cd0=aero("cd0", 0.0, 5.0),
+        induced_drag_factor=aero("induced_drag_factor", 0.0, 10.0),
+        speedbrake_cd=aero("speedbrake_cd", 0.0, 5.0),
+        thrust_idle_n=thrust("thrust_idle"),
+        thrust_mil_n=thrust("thrust_mil"),
+        thrust_max_n=thrust("thrust_max"),
+        tsfc_max_per_s=r.quantity("propulsion.tsfc_max", 0.0, 10.0),
+        tsfc_mil_per_s=r.quantity("propulsion.tsfc_mil", 0.0, 10.0),
+        roll_rate_max_rad_s=Table2D(n_roll, m_roll, roll),
+        roll_capture_time_90_s=Table1D(n_cap, cap),
+        g_onset_max_per_s=r.quantity("controls.g_onset_max", 1e-3, 1000.0),
+        spool_time_s=r.quantity("controls.spool_time", 1e-3, 100.0),
+        speedbrake_time_s=r.quantity("controls.speedbrake_time", 1e-3, 100.0),
+    )
+    _check_thrust_order(ac, source)
+    return ac
+
+
+def _check_thrust_order(ac: Aircraft, source: str) -> None:
+    """Idle <= MIL <= max A/B at every table point."""
+    idle, mil, mx = ac.thrust_idle_n.z, ac.thrust_mil_n.z, ac.thrust_max_n.z
+    if np.any(idle > mil):
+        raise AircraftFileError(source, "propulsion.thrust_idle", "must not exceed thrust_mil")
+    if np.any(mil > mx):
+        raise AircraftFileError(source, "propulsion.thrust_mil", "must not exceed thrust_max")

@@ -1,0 +1,232 @@
+"""Fly maneuvers: a vectorised pilot (ManeuverRunner) and the headless executive (fly).
+
+The same ManeuverRunner is used by the headless run and by the maneuver_script node, so
+the commands, events and phases are identical in both.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import NamedTuple
+
+import numpy as np
+
+from agility_sim import aerodynamics
+from agility_sim.aircraft import Aircraft
+from agility_sim.atmosphere import atmosphere
+from agility_sim.maneuvers.laws import Context
+from agility_sim.maneuvers.library import Maneuver
+from agility_sim.sim import Outputs, Simulation, end_reason
+from agility_sim.state import FLAG_ENDED, Commands, Design, SimState, make_commands
+from agility_sim.units import FT_M, LBF_N
+
+EVENT_START, EVENT_PHASE, EVENT_CAPTURE, EVENT_END, EVENT_ABORT = range(5)
+EVENT_NAMES = ("START", "PHASE", "CAPTURE", "END", "ABORT")
+
+
+class Event(NamedTuple):
+    """A maneuver event (see agility_msgs/ManeuverEvent)."""
+
+    step: int
+    time_s: float
+    index: int  #: aircraft index in the batch (0 for a single run)
+    maneuver: str
+    phase: str
+    event: int
+    reason: str
+
+
+def _where(mask, new: Outputs, old: Outputs) -> Outputs:
+    return Outputs(*(np.where(mask, a, b) for a, b in zip(new, old, strict=True)))
+
+
+class ManeuverRunner:
+    """The pilot: turns the state stream into commands and events, segment by segment."""
+
+    def __init__(self, maneuver: Maneuver, dt_s: float) -> None:
+        self.maneuver = maneuver
+        self.dt_s = dt_s
+        self.segment: np.ndarray | None = None
+        self.done: np.ndarray | None = None
+        self.ctx: Context | None = None
+        self.cmd: Commands | None = None
+
+    def start(self, out: Outputs) -> list[Event]:
+        """Begin at the state ``out`` (maneuver start, step 0)."""
+        shape = np.shape(out.time_s)
+        self.segment = np.zeros(shape, dtype=np.int64)
+        self.done = np.zeros(shape, dtype=bool)
+        self.ctx = Context(start=out, segment_start=out,
+                           command_bank_rad=np.asarray(out.bank_angle_rad, float).copy(),
+                           dt_s=self.dt_s)
+        first = self.maneuver.segments[0].name
+        return [self._event(out, i, first, EVENT_START, "maneuver started")
+                for i in range(int(np.prod(shape)))]
+
+    def _event(self, out: Outputs, i: int, phase: str, kind: int, reason: str) -> Event:
+        step = int(np.ravel(np.round(out.time_s / self.dt_s))[i])
+        return Event(step, float(np.ravel(out.time_s)[i]), i, self.maneuver.name, phase, kind,
+                     reason)
+
+    def update(self, out: Outputs) -> tuple[Commands, list[Event]]:
+        """Check triggers at ``out``, move on segments, and return the next commands."""
+        segs = self.maneuver.segments
+        ctx = self.ctx
+        events: list[Event] = []
+        ended = ((np.asarray(out.flags) & FLAG_ENDED) != 0) & ~self.done
+        for i in np.flatnonzero(np.ravel(ended)):
+            phase = segs[int(np.ravel(self.segment)[i])].name
+            events.append(self._event(out, i, phase, EVENT_ABORT,
+                                      end_reason(int(np.ravel(out.flags)[i]))))
+        timeout = (out.time_s - ctx.start.time_s >= self.maneuver.params["max_time_s"] - 1e-9)
+        timeout = timeout & ~self.done & ~ended
+        for i in np.flatnonzero(np.ravel(timeout)):
+            phase = segs[int(np.ravel(self.segment)[i])].name
+            events.append(self._event(out, i, phase, EVENT_ABORT, "time limit reached"))
+        self.done = self.done | ended | timeout
+
+        for j, seg in enumerate(segs):
+            # A segment runs at least one step, so its own commands are in force first.
+            mask = (self.segment == j) & ~self.done & (out.time_s > ctx.segment_start.time_s)
+            if not np.any(mask):
+                continue
+            fired = seg.until(out, _masked(ctx, mask)) & mask
+            if not np.any(fired):
+                continue
+            for i in np.flatnonzero(np.ravel(fired)):
+                reason = seg.until.describe()
+                if seg.capture:
+                    events.append(self._event(out, i, seg.name, EVENT_CAPTURE, reason))
+                if j + 1 < len(segs):
+                    events.append(self._event(out, i, segs[j + 1].name, EVENT_PHASE, reason))
+                else:
+                    events.append(self._event(out, i, seg.name, EVENT_END, reason))
+            last = fired & (j + 1 >= len(segs))
+            self.done = self.done | last
+            self.segment = np.where(fired & ~last, j + 1, self.segment)
+            ctx.segment_start = _where(fired, out, ctx.segment_start)
+            # A new segment starts its hold timers afresh.
+            for key in list(ctx.timers):
+                ctx.timers[key] = np.where(fired, 0.0, ctx.timers[key])
+            if np.any(fired & ~last):
+                break  # one transition per step keeps events ordered per aircraft
+        self.cmd = self._commands(out)
+        ctx.previous = out
+        return self.cmd, events
+
+    def _commands(self, out: Outputs) -> Commands:
+        shape = np.shape(out.time_s)
+        cmd = make_commands(shape)
+        fields = {k: np.array(v) for k, v in cmd._asdict().items()}
+        ctx = self.ctx
+        for j, seg in enumerate(self.maneuver.segments):
+            mask = self.segment == j
+            if not np.any(mask):
+                continue
+            for prefix, law in (("roll", seg.roll), ("normal", seg.normal), ("power", seg.power)):
+                mode, value = law(out, ctx)
+                fields[prefix + "_mode"] = np.where(mask, mode, fields[prefix + "_mode"])
+                fields[prefix + "_value"] = np.where(mask, value, fields[prefix + "_value"])
+            fields["speedbrake"] = np.where(mask, seg.speedbrake, fields["speedbrake"])
+        ctx.command_bank_rad = np.where(fields["roll_mode"] == 0, fields["roll_value"],
+                                        out.bank_angle_rad)
+        return Commands(**{k: fields[k].astype(v.dtype) for k, v in cmd._asdict().items()})
+
+
+def _masked(ctx: Context, mask) -> Context:
+    """The context with hold timers restricted to the aircraft in ``mask``."""
+    for key in list(ctx.timers):
+        ctx.timers[key] = np.where(mask, ctx.timers[key], 0.0)
+    return ctx
+
+
+# ---- the headless executive ------------------------------------------------------------
+def design_of(maneuver: Maneuver) -> Design:
+    p = maneuver.params
+    return Design(thrust_scale=p["thrust_scale"], wing_area_scale=p["wing_area_scale"],
+                  roll_rate_scale=p["roll_rate_scale"], g_onset_scale=p["g_onset_scale"],
+                  spool_time_scale=p["spool_time_scale"])
+
+
+def setup(maneuver: Maneuver, aircraft: Aircraft, dt_s: float = 0.01, mach=None,
+          altitude_ft=None, design: Design | None = None) -> tuple[Simulation, SimState]:
+    """The simulation and initial state of a maneuver (batch if mach/altitude are arrays)."""
+    sim = Simulation(aircraft, design or design_of(maneuver), dt_s)
+    h = np.asarray(maneuver.altitude_ft if altitude_ft is None else altitude_ft, float) * FT_M
+    m = np.asarray(maneuver.mach if mach is None else mach, float)
+    w_lb = maneuver.params["weight_lb"]
+    w = aircraft.weight_n if w_lb <= 0 else w_lb * LBF_N
+    state = sim.initial_state(h, m, throttle=maneuver.initial.throttle, weight_n=w)
+    ini = maneuver.initial
+    n = np.full(np.shape(state.time_s), ini.load_factor)
+    if np.any(np.isinf(n)):
+        atm = atmosphere(state.altitude_m)
+        q = 0.5 * atm.density_kgpm3 * state.true_airspeed_mps**2
+        n_hi, _, _ = aerodynamics.load_factor_limits(aircraft, q, m, state.weight_n,
+                                                      sim.wing_area_m2)
+        n = np.where(np.isinf(n), n_hi, n)
+    n = np.minimum(n, aircraft.load_factor_max)
+    state = state._replace(load_factor=n,
+                           flight_path_angle_rad=np.full_like(n, ini.flight_path_angle_rad))
+    if ini.level_bank:  # the bank of a level turn, with the thrust's normal force included
+        n_total = sim.outputs(state).normal_load_factor
+        state = state._replace(bank_angle_rad=np.arccos(np.clip(1.0 / n_total, -1.0, 1.0)))
+    return sim, state
+
+
+@dataclass
+class FlightRun:
+    """The result of a headless flight: time histories, events and outcome."""
+
+    maneuver: Maneuver
+    aircraft: Aircraft
+    dt_s: float
+    history: dict[str, np.ndarray]  #: Outputs field -> array (steps, *batch)
+    events: list[Event]
+    end_step: np.ndarray  #: last recorded step of each aircraft
+    completed: np.ndarray  #: maneuver ended normally (END), per aircraft
+    reason: list[str]  #: end or abort reason, per aircraft
+
+    def single(self, i: int = 0) -> dict[str, np.ndarray]:
+        """The time history of aircraft ``i``, cut at its end step."""
+        k = int(np.ravel(self.end_step)[i]) + 1
+        if np.ndim(self.end_step) == 0:
+            return {f: v[:k] for f, v in self.history.items()}
+        return {f: v[:k, i] for f, v in self.history.items()}
+
+    def events_of(self, i: int = 0) -> list[Event]:
+        return [e for e in self.events if e.index == i]
+
+
+def fly(maneuver: Maneuver, aircraft: Aircraft, dt_s: float = 0.01, mach=None,
+        altitude_ft=None, design: Design | None = None, progress=None) -> FlightRun:
+    """Fly ``maneuver`` with the core alone (one aircraft, or a batch over mach/altitude)."""
+    sim, state = setup(maneuver, aircraft, dt_s, mach, altitude_ft, design)
+    runner = ManeuverRunner(maneuver, dt_s)
+    out = sim.outputs(state)
+    events = runner.start(out)
+    rows: list[Outputs] = [out]
+    max_steps = int(math.ceil(maneuver.params["max_time_s"] / dt_s)) + 1
+    end_step = np.full(np.shape(state.time_s), -1, dtype=np.int64)
+    for k in range(max_steps + 1):
+        cmd, ev = runner.update(out)
+        events.extend(ev)
+        end_step = np.where(runner.done & (end_step < 0), k, end_step)
+        if np.all(runner.done):
+            break
+        state = sim.step(state, cmd)
+        out = sim.outputs(state)
+        rows.append(out)
+        if progress is not None:
+            progress(k, max_steps)
+    end_step = np.where(end_step < 0, len(rows) - 1, end_step)
+    history = {f: np.stack([getattr(r, f) for r in rows]) for f in Outputs._fields}
+    completed = np.zeros(end_step.size, dtype=bool)
+    reasons = [""] * end_step.size
+    for e in events:
+        if e.event in (EVENT_END, EVENT_ABORT):
+            completed[e.index] = e.event == EVENT_END
+            reasons[e.index] = e.reason
+    return FlightRun(maneuver, aircraft, dt_s, history, events, end_step,
+                     completed.reshape(end_step.shape), reasons)

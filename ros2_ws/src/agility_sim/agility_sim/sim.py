@@ -1,0 +1,261 @@
+"""The executive: one fixed-step RK4 step function for one aircraft or a numpy batch.
+
+Order within a step (the models are called in this fixed order):
+  1. pilot inputs (controls) advance under their limits, evaluated at the step start;
+  2. RK4 integrates the point mass; in each stage, with the inputs interpolated linearly
+     across the step: atmosphere -> propulsion -> aerodynamics (trim alpha, which needs
+     T sin(alpha), hence thrust first) -> equations of motion;
+  3. end conditions (Mach limit, ground, low speed) freeze the aircraft that meet them;
+  4. derived quantities (:func:`Simulation.outputs`) are computed on demand.
+"""
+
+from __future__ import annotations
+
+from typing import NamedTuple
+
+import numpy as np
+
+from agility_sim import aerodynamics, controls, propulsion
+from agility_sim.aircraft import Aircraft
+from agility_sim.atmosphere import atmosphere, calibrated_airspeed
+from agility_sim.eom import derivatives
+from agility_sim.errors import InputRangeError
+from agility_sim.state import (
+    FLAG_COMMAND_REJECTED,
+    FLAG_ENDED,
+    FLAG_GROUND,
+    FLAG_LOW_SPEED,
+    FLAG_MACH_LIMIT,
+    FLAG_TABLE_CLAMPED,
+    POWER_LEVEL,
+    Commands,
+    Design,
+    SimState,
+    make_commands,
+)
+from agility_sim.units import G0_MPS2
+
+DT_DEFAULT_S = 0.01
+MIN_AIRSPEED_MPS = 10.0
+
+END_REASONS = {
+    FLAG_MACH_LIMIT: "Mach limit reached",
+    FLAG_GROUND: "ground reached",
+    FLAG_LOW_SPEED: "airspeed below 10 m/s",
+}
+
+
+class Outputs(NamedTuple):
+    """Derived quantities of a state (SI); the CSV columns and AircraftState fields."""
+
+    time_s: np.ndarray
+    north_m: np.ndarray
+    east_m: np.ndarray
+    altitude_m: np.ndarray
+    true_airspeed_mps: np.ndarray
+    calibrated_airspeed_mps: np.ndarray
+    mach: np.ndarray
+    dynamic_pressure_pa: np.ndarray
+    flight_path_angle_rad: np.ndarray
+    heading_rad: np.ndarray
+    bank_angle_rad: np.ndarray
+    roll_rate_rad_s: np.ndarray
+    angle_of_attack_rad: np.ndarray
+    pitch_angle_rad: np.ndarray
+    load_factor: np.ndarray  #: N_z = L/W
+    normal_load_factor: np.ndarray  #: (L + T sin(alpha))/W, what turns the flight path
+    load_factor_rate_per_s: np.ndarray
+    load_factor_available: np.ndarray
+    lift_n: np.ndarray
+    drag_n: np.ndarray
+    thrust_n: np.ndarray
+    weight_n: np.ndarray
+    weight_rate_n_s: np.ndarray
+    specific_energy_m: np.ndarray
+    specific_excess_power_mps: np.ndarray
+    throttle: np.ndarray
+    speedbrake: np.ndarray
+    flags: np.ndarray
+
+
+class Simulation:
+    """A point-mass simulation of one aircraft model, with per-aircraft design scales."""
+
+    def __init__(self, aircraft: Aircraft, design: Design | None = None,
+                 dt_s: float = DT_DEFAULT_S) -> None:
+        if not (np.isfinite(dt_s) and 1e-4 <= dt_s <= 0.1):
+            raise InputRangeError("dt_s", dt_s, "0.0001..0.1 s")
+        self.aircraft = aircraft
+        self.design = design or Design()
+        self.dt_s = float(dt_s)
+        d = self.design
+        self.wing_area_m2 = aircraft.wing_area_m2 * np.asarray(d.wing_area_scale, dtype=float)
+
+    # -- initial conditions -------------------------------------------------------------
+    def initial_state(self, altitude_m, mach, *, flight_path_angle_rad=0.0, heading_rad=0.0,
+                      bank_angle_rad=0.0, load_factor=1.0, throttle=1.0, speedbrake=0.0,
+                      weight_n=None) -> SimState:
+        """A state at (altitude, Mach); shapes broadcast to a batch. Range-checked."""
+        ac = self.aircraft
+        h = np.asarray(altitude_m, dtype=float)
+        m = np.asarray(mach, dtype=float)
+        if np.any(~np.isfinite(h)) or np.any(h < 0) or np.any(h > 25000):
+            raise InputRangeError("altitude", float(np.max(h)), "0..25000 m (0..82,000 ft)")
+        if np.any(~np.isfinite(m)) or np.any(m < 0.05) or np.any(m >= ac.mach_max):
+            raise InputRangeError("mach", float(np.max(m)), f"0.05..{ac.mach_max} (Mach limit)")
+        w = ac.weight_n if weight_n is None else weight_n
+        parts = np.broadcast_arrays(h, m, np.asarray(flight_path_angle_rad, float),
+                                    np.asarray(heading_rad, float), np.asarray(bank_angle_rad, float),
+                                    np.asarray(load_factor, float), np.asarray(throttle, float),
+                                    np.asarray(speedbrake, float), np.asarray(w, float),
+                                    self.wing_area_m2)
+        h, m, gam, psi, phi, n, thr, sb, w, _ = (np.array(p, dtype=float) for p in parts)
+        atm = atmosphere(h)
+        zero = np.zeros_like(h)
+        return SimState(
+            time_s=zero.copy(), step=np.zeros(h.shape, dtype=np.int64),
+            true_airspeed_mps=m * atm.speed_of_sound_mps, flight_path_angle_rad=gam,
+            heading_rad=psi, north_m=zero.copy(), east_m=zero.copy(), altitude_m=h,
+            weight_n=w, bank_angle_rad=phi, load_factor=n, throttle=thr, speedbrake=sb,
+            roll_rate_rad_s=zero.copy(), load_factor_rate_per_s=zero.copy(),
+            flags=np.zeros(h.shape, dtype=np.uint32),
+        )
+
+    def hold_commands(self, state: SimState) -> Commands:
+        """Commands that hold the present inputs (used as the safe fallback)."""
+        return make_commands(np.shape(state.time_s))._replace(
+            roll_value=np.asarray(state.bank_angle_rad, float),
+            normal_value=np.asarray(state.load_factor, float),
+            power_mode=np.full(np.shape(state.time_s), POWER_LEVEL),
+            power_value=np.asarray(state.throttle, float),
+            speedbrake=np.asarray(state.speedbrake, float),
+        )
+
+    def trim_level(self, state: SimState, iterations: int = 60) -> SimState:
+        """Straight-and-level trim at the state's (h, V, W): throttle and N_z such that
+        T cos(alpha) = D and L + T sin(alpha) = W, wings level. Bisection on throttle."""
+        lo = np.zeros(np.shape(state.time_s))
+        hi = np.ones(np.shape(state.time_s))
+        s = state._replace(bank_angle_rad=np.zeros_like(lo), flight_path_angle_rad=np.zeros_like(lo))
+        for _ in range(iterations):
+            mid = 0.5 * (lo + hi)
+            s = s._replace(throttle=mid)
+            for _ in range(3):
+                o = self.outputs(s)
+                s = s._replace(load_factor=s.load_factor + 1.0 - o.normal_load_factor)
+            o = self.outputs(s)
+            excess = o.specific_excess_power_mps > 0
+            hi = np.where(excess, mid, hi)
+            lo = np.where(excess, lo, mid)
+        return s
+
+    # -- models ---------------------------------------------------------------------
+    def _forces(self, v, h, w, n, thr, sb):
+        """Atmosphere -> propulsion -> aerodynamics at one evaluation point."""
+        ac = self.aircraft
+        atm = atmosphere(h)
+        mach = v / atm.speed_of_sound_mps
+        q = 0.5 * atm.density_kgpm3 * v**2
+        t, fuel, c_prop = propulsion.thrust(ac, h, mach, thr, self.design.thrust_scale)
+        aero = aerodynamics.trim(ac, q, mach, n, w, sb, self.wing_area_m2)
+        return atm, mach, q, t, fuel, aero, c_prop | aero.table_clamped
+
+    def step(self, state: SimState, cmd: Commands) -> SimState:
+        """Advance every active aircraft by one step of ``dt_s`` under ``cmd``."""
+        ac, d, dt = self.aircraft, self.design, self.dt_s
+        cmd, rejected = controls.sanitize(cmd, self.hold_commands(state))
+        v0, h0, w0 = state.true_airspeed_mps, state.altitude_m, state.weight_n
+        atm = atmosphere(h0)
+        mach0 = v0 / atm.speed_of_sound_mps
+        q0 = 0.5 * atm.density_kgpm3 * v0**2
+        n_hi, n_lo, lift_lim = aerodynamics.load_factor_limits(ac, q0, mach0, w0, self.wing_area_m2)
+        p_max, _ = ac.roll_rate_max_rad_s(state.load_factor, mach0)
+        inp = controls.step_inputs(
+            cmd, state.bank_angle_rad, state.load_factor, state.throttle, state.speedbrake,
+            p_max * d.roll_rate_scale, ac.g_onset_max_per_s * d.g_onset_scale,
+            ac.spool_time_s * d.spool_time_scale, ac.speedbrake_time_s, n_hi, n_lo, lift_lim, dt,
+        )
+        x0 = (v0, state.flight_path_angle_rad, state.heading_rad, state.north_m, state.east_m,
+              h0, w0)
+        a0 = (state.bank_angle_rad, state.load_factor, state.throttle, state.speedbrake)
+        a1 = (inp.bank_angle_rad, inp.load_factor, inp.throttle, inp.speedbrake)
+        clamped = np.zeros(np.shape(v0), dtype=bool)
+
+        def f(x, s):
+            nonlocal clamped
+            phi, n, thr, sb = (u0 + s * (u1 - u0) for u0, u1 in zip(a0, a1, strict=True))
+            _, _, _, t, fuel, aero, c = self._forces(x[0], x[5], x[6], n, thr, sb)
+            clamped = clamped | c
+            return derivatives(x[0], x[1], x[2], x[6], phi, n, t, aero.drag_n,
+                               aero.angle_of_attack_rad, fuel)
+
+        k1 = f(x0, 0.0)
+        k2 = f(tuple(x + 0.5 * dt * k for x, k in zip(x0, k1, strict=True)), 0.5)
+        k3 = f(tuple(x + 0.5 * dt * k for x, k in zip(x0, k2, strict=True)), 0.5)
+        k4 = f(tuple(x + dt * k for x, k in zip(x0, k3, strict=True)), 1.0)
+        x1 = tuple(x + dt / 6.0 * (a + 2.0 * b + 2.0 * c + e)
+                   for x, a, b, c, e in zip(x0, k1, k2, k3, k4, strict=True))
+
+        active = (np.asarray(state.flags) & FLAG_ENDED) == 0
+        flags = inp.flags | np.where(rejected, FLAG_COMMAND_REJECTED, 0).astype(np.uint32)
+        flags |= np.where(clamped, FLAG_TABLE_CLAMPED, 0).astype(np.uint32)
+        v1, h1 = x1[0], x1[5]
+        mach1 = v1 / atmosphere(h1).speed_of_sound_mps
+        bad = ~np.all(np.isfinite(np.stack(np.broadcast_arrays(*x1))), axis=0)
+        flags |= np.where(mach1 >= ac.mach_max, FLAG_MACH_LIMIT | FLAG_ENDED, 0).astype(np.uint32)
+        flags |= np.where(h1 <= 0.0, FLAG_GROUND | FLAG_ENDED, 0).astype(np.uint32)
+        flags |= np.where((v1 < MIN_AIRSPEED_MPS) | bad, FLAG_LOW_SPEED | FLAG_ENDED,
+                          0).astype(np.uint32)
+        # A step that ends a run is not taken: the state stays at its last valid values.
+        take = active & ((flags & FLAG_ENDED) == 0)
+
+        def sel(new, old):
+            return np.where(take, new, old)
+
+        return SimState(
+            time_s=sel(state.time_s + dt, state.time_s),
+            step=np.where(take, state.step + 1, state.step),
+            true_airspeed_mps=sel(v1, v0), flight_path_angle_rad=sel(x1[1], x0[1]),
+            heading_rad=sel(x1[2], x0[2]), north_m=sel(x1[3], x0[3]), east_m=sel(x1[4], x0[4]),
+            altitude_m=sel(h1, h0), weight_n=sel(x1[6], w0),
+            bank_angle_rad=sel(inp.bank_angle_rad, a0[0]), load_factor=sel(inp.load_factor, a0[1]),
+            throttle=sel(inp.throttle, a0[2]), speedbrake=sel(inp.speedbrake, a0[3]),
+            roll_rate_rad_s=sel((inp.bank_angle_rad - a0[0]) / dt, 0.0),
+            load_factor_rate_per_s=sel((inp.load_factor - a0[1]) / dt, 0.0),
+            flags=np.where(active, flags, state.flags).astype(np.uint32),
+        )
+
+    # -- derived quantities ---------------------------------------------------------
+    def outputs(self, state: SimState) -> Outputs:
+        """All derived quantities of ``state``."""
+        ac = self.aircraft
+        v, h, w, n = (state.true_airspeed_mps, state.altitude_m, state.weight_n,
+                      state.load_factor)
+        atm, mach, q, t, fuel, aero, _ = self._forces(v, h, w, n, state.throttle,
+                                                      state.speedbrake)
+        n_hi, _, _ = aerodynamics.load_factor_limits(ac, q, mach, w, self.wing_area_m2)
+        a, gam, phi = aero.angle_of_attack_rad, state.flight_path_angle_rad, state.bank_angle_rad
+        theta = np.arcsin(np.clip(np.cos(a) * np.sin(gam) + np.sin(a) * np.cos(gam) * np.cos(phi),
+                                  -1.0, 1.0))
+        ps = v * (t * np.cos(a) - aero.drag_n) / w
+        return Outputs(
+            time_s=state.time_s, north_m=state.north_m, east_m=state.east_m, altitude_m=h,
+            true_airspeed_mps=v, calibrated_airspeed_mps=calibrated_airspeed(mach, atm.pressure_pa),
+            mach=mach, dynamic_pressure_pa=q, flight_path_angle_rad=gam,
+            heading_rad=state.heading_rad, bank_angle_rad=phi,
+            roll_rate_rad_s=state.roll_rate_rad_s, angle_of_attack_rad=a, pitch_angle_rad=theta,
+            load_factor=n, normal_load_factor=n + t * np.sin(a) / w,
+            load_factor_rate_per_s=state.load_factor_rate_per_s,
+            load_factor_available=n_hi, lift_n=aero.lift_n, drag_n=aero.drag_n, thrust_n=t,
+            weight_n=w, weight_rate_n_s=-fuel, specific_energy_m=h + v**2 / (2.0 * G0_MPS2),
+            specific_excess_power_mps=ps, throttle=state.throttle, speedbrake=state.speedbrake,
+            flags=state.flags,
+        )
+
+
+def end_reason(flags: int) -> str:
+    """Text for the end flags of a state, or '' when it has not ended."""
+    for bit, text in END_REASONS.items():
+        if int(flags) & bit:
+            return text
+    return ""

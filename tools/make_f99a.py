@@ -1,0 +1,180 @@
+"""Reconstruct the F-99A aircraft file from the thesis's tables (writes f99a.yaml).
+
+The thesis (Fox 1991) gives the F-99A's configuration (Table 1) but its model curves
+(Figs. 12-21) are missing. This script pins the curves to the thesis's own numbers:
+
+* n_max = 10 g and C_Lmax = 1.6 from the corner (M 0.6395, 26.65 deg/s, Table 13) and the
+  turn rates of Tables 20-22 (METRICS.md §9 items 1-4);
+* max-A/B thrust and the induced-drag factor K at M 0.2728, 0.4 and 0.8 (10,000 ft) by
+  solving, with the simulator's own force model, McAtee's 1-g acceleration and max-g bleed
+  rate of Tables 20-22 (two equations, two unknowns per Mach, C_D0 fixed);
+* everything else (altitude lapse, transonic/supersonic shape, MIL, idle, speed brake,
+  fuel flow) is a typical-fighter assumption, marked [R] in the note.
+
+Run: ``tools/env.sh python tools/make_f99a.py`` (prints the fit, writes the YAML).
+"""
+
+from __future__ import annotations
+
+import pathlib
+import sys
+
+import numpy as np
+from scipy.optimize import least_squares
+
+ROOT = pathlib.Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT / "ros2_ws/src/agility_sim"))
+
+from agility_sim.aircraft import parse_aircraft  # noqa: E402
+from agility_sim.atmosphere import atmosphere, calibrated_airspeed  # noqa: E402
+from agility_sim.units import FT_M, G0_MPS2, KT_MPS, LBF_N  # noqa: E402
+
+OUT = ROOT / "ros2_ws/src/agility_sim/agility_sim/aircraft/f99a.yaml"
+H_CAL_FT = 10000.0
+# (Mach, 1-g acceleration [KCAS/s], max-g bleed [KCAS/s]) from Tables 20-22.
+TARGETS = [(0.2728, 19.59, 14.09), (0.4, 20.91, 1.186), (0.8, 21.69, -19.87)]
+T_SL_LBF = 33200.0
+
+AERO_MACH = [0.0, 0.2728, 0.4, 0.6, 0.8, 0.9, 1.0, 1.1, 1.2, 1.6, 2.0, 2.5]
+CLA = [4.0, 4.0, 4.0, 4.2, 4.6, 4.9, 4.6, 4.0, 3.6, 3.0, 2.6, 2.3]
+CLMAX = [1.6, 1.6, 1.6, 1.6, 1.6, 1.45, 1.3, 1.2, 1.1, 1.0, 0.95, 0.9]
+CD0 = [0.020, 0.020, 0.020, 0.020, 0.020, 0.022, 0.038, 0.045, 0.045, 0.042, 0.040, 0.038]
+SB_CD = [0.060, 0.060, 0.060, 0.060, 0.060, 0.060, 0.055, 0.050, 0.045, 0.040, 0.035, 0.030]
+PROP_ALT_FT = [0.0, 5000.0, 10000.0, 15000.0, 20000.0, 30000.0, 36089.0, 45000.0, 60000.0]
+PROP_MACH = [0.0, 0.2728, 0.4, 0.6, 0.8, 1.0, 1.2, 1.6, 2.0, 2.5]
+RAM = [1.00, 1.00, 1.02, 1.08, 1.16, 1.28, 1.40, 1.60, 1.75, 1.80]  # [R] max-A/B ram shape
+MIL_FRACTION = 0.62  # [R] MIL / max A/B
+IDLE_FRACTION = 0.04  # [R] idle / max A/B
+
+
+def sigma(h_ft: float) -> float:
+    return float(atmosphere(h_ft * FT_M).density_kgpm3 / 1.225)
+
+
+def build(k_cal: list[float], ram_cal: list[float]) -> dict:
+    """The aircraft mapping for given K and max-A/B ram factors at the calibration Machs."""
+    k_of = dict(zip([0.2728, 0.4, 0.8], k_cal, strict=True))
+    k = [k_of[0.2728], k_of[0.2728], k_of[0.4], 0.5 * (k_of[0.4] + k_of[0.8]), k_of[0.8],
+         1.1 * k_of[0.8], 1.3 * k_of[0.8], 1.5 * k_of[0.8], 1.6 * k_of[0.8], 1.9 * k_of[0.8],
+         2.2 * k_of[0.8], 2.5 * k_of[0.8]]
+    ram = list(RAM)
+    for m, r in zip([0.2728, 0.4, 0.8], ram_cal, strict=True):
+        ram[PROP_MACH.index(m)] = r
+    ram[PROP_MACH.index(0.6)] = 0.5 * (ram[2] + ram[4])
+    lapse = [sigma(h) ** 0.75 for h in PROP_ALT_FT]
+    tmax = [[T_SL_LBF * s * r for r in ram] for s in lapse]
+    tmil = [[MIL_FRACTION * t for t in row] for row in tmax]
+    tidle = [[IDLE_FRACTION * T_SL_LBF * s for _ in ram] for s in lapse]
+    return {
+        "name": "F-99A",
+        "description": "Fox (1991) AFIT/GAE/ENY/91S-3 hypothetical fighter, reconstructed; "
+                       "see f99a.md for what pins each value.",
+        "configuration": {
+            "wing_area": {"value": 300.0, "units": "ft2"},
+            "weight": {"value": 20000.0, "units": "lbf"},
+            "engines": 1,
+            "load_factor_max": 10.0,
+            "load_factor_min": -3.0,
+            "mach_max": 2.5,
+            "alpha_max": {"value": 30.0, "units": "deg"},
+        },
+        "aerodynamics": {
+            "mach": AERO_MACH,
+            "lift_curve_slope": {"units": "per_rad", "values": CLA},
+            "cl_max": {"units": "-", "values": CLMAX},
+            "cd0": {"units": "-", "values": CD0},
+            "induced_drag_factor": {"units": "-", "values": [float(x) for x in k]},
+            "speedbrake_cd": {"units": "-", "values": SB_CD},
+        },
+        "propulsion": {
+            "altitude": {"units": "ft", "values": PROP_ALT_FT},
+            "mach": PROP_MACH,
+            "thrust_max": {"units": "lbf", "values": tmax},
+            "thrust_mil": {"units": "lbf", "values": tmil},
+            "thrust_idle": {"units": "lbf", "values": tidle},
+            "tsfc_max": {"value": 2.0, "units": "per_h"},
+            "tsfc_mil": {"value": 0.85, "units": "per_h"},
+        },
+        "controls": {
+            "roll_rate_max": {"units": "deg_s", "load_factor": [-3.0, 10.0],
+                              "mach": [0.0, 2.5], "values": [[80.0, 80.0], [80.0, 80.0]]},
+            "roll_capture_time_90": {"units": "s",
+                                     "load_factor": [1.0, 1.82, 3.92, 8.68, 10.0],
+                                     "values": [3.55, 3.84, 4.59, 6.35, 6.80]},
+            "g_onset_max": {"value": 10.0, "units": "g_s"},
+            "spool_time": {"value": 4.0, "units": "s"},
+            "speedbrake_time": {"value": 1.0, "units": "s"},
+        },
+    }
+
+
+def _rounded(node):
+    """Plain Python floats with 6 significant digits, for a readable file."""
+    if isinstance(node, dict):
+        return {key: _rounded(v) for key, v in node.items()}
+    if isinstance(node, list):
+        return [_rounded(v) for v in node]
+    if isinstance(node, float):
+        return float(f"{node:.6g}")
+    return node
+
+
+def cas_rates(ac, mach: float, n: float) -> float:
+    """Level-flight dV_CAS/dt [KCAS/s] at max A/B and load factor n, 10,000 ft."""
+    from agility_sim import aerodynamics, propulsion
+
+    h = H_CAL_FT * FT_M
+    atm = atmosphere(h)
+    v = mach * atm.speed_of_sound_mps
+    q = 0.5 * atm.density_kgpm3 * v**2
+    t, _, _ = propulsion.thrust(ac, h, mach, 1.0)
+    aero = aerodynamics.trim(ac, q, mach, n, ac.weight_n, 0.0, ac.wing_area_m2)
+    v_dot = G0_MPS2 * (t * np.cos(aero.angle_of_attack_rad) - aero.drag_n) / ac.weight_n
+    dv = 0.01
+    dcas = (calibrated_airspeed((v + dv) / atm.speed_of_sound_mps, atm.pressure_pa)
+            - calibrated_airspeed((v - dv) / atm.speed_of_sound_mps, atm.pressure_pa)) / (2 * dv)
+    return float(dcas * v_dot / KT_MPS)
+
+
+def max_load_factor(ac, mach: float) -> float:
+    from agility_sim import aerodynamics
+
+    atm = atmosphere(H_CAL_FT * FT_M)
+    q = 0.5 * atm.density_kgpm3 * (mach * atm.speed_of_sound_mps) ** 2
+    n_hi, _, _ = aerodynamics.load_factor_limits(ac, q, mach, ac.weight_n, ac.wing_area_m2)
+    return float(n_hi)
+
+
+def main() -> int:
+    k = [0.16, 0.20, 0.24]
+    ram = [1.0, 1.02, 1.16]
+    for _ in range(3):  # Machs couple only weakly (through the 0.6 interpolation): iterate
+        for i, (m, a1g, bleed) in enumerate(TARGETS):
+            def resid(x, i=i, m=m, a1g=a1g, bleed=bleed):
+                kk, rr = list(k), list(ram)
+                kk[i], rr[i] = x
+                ac = parse_aircraft(build(kk, rr), "<fit>")
+                return [cas_rates(ac, m, 1.0) - a1g, cas_rates(ac, m, max_load_factor(ac, m)) - bleed]
+
+            sol = least_squares(resid, [k[i], ram[i]], bounds=([0.01, 0.3], [1.0, 3.0]),
+                                xtol=1e-14, ftol=1e-14)
+            k[i], ram[i] = sol.x
+    data = _rounded(build(k, ram))
+    ac = parse_aircraft(data, "<fit>")
+    for m, a1g, bleed in TARGETS:
+        t = ac.thrust_max_n(H_CAL_FT * FT_M, m)[0] / LBF_N
+        print(f"M {m}: T_maxAB={float(t):.0f} lbf "
+              f"1g={cas_rates(ac, m, 1.0):.3f} (target {a1g}) "
+              f"maxg={cas_rates(ac, m, max_load_factor(ac, m)):.3f} (target {bleed})")
+    import yaml
+
+    header = ("# F-99A, reconstructed from Fox (1991). Generated by tools/make_f99a.py; "
+              "see f99a.md.\n# Units are explicit on every quantity and converted to SI on load.\n")
+    OUT.write_text(header + yaml.safe_dump(data, sort_keys=False, default_flow_style=None,
+                                           width=99))
+    print(f"wrote {OUT}")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
