@@ -162,7 +162,7 @@ def main() -> int:
     data = _rounded(build(k, ram))
     ac = parse_aircraft(data, "<fit>")
     for m, a1g, bleed in TARGETS:
-        t = ac.thrust_max_n(H_CAL_FT * FT_M, m)[0] / LBF_N
+        t = ac.thrust_n(H_CAL_FT * FT_M, m)[0][2] / LBF_N
         print(f"M {m}: T_maxAB={float(t):.0f} lbf "
               f"1g={cas_rates(ac, m, 1.0):.3f} (target {a1g}) "
               f"maxg={cas_rates(ac, m, max_load_factor(ac, m)):.3f} (target {bleed})")

@@ -17,6 +17,7 @@ import numpy as np
 
 from agility_sim.aircraft import Aircraft
 
+
 class AeroState(NamedTuple):
     """Aerodynamic forces at a trimmed condition (SI)."""
 
@@ -30,7 +31,7 @@ class AeroState(NamedTuple):
 
 def load_factor_limits(ac: Aircraft, dynamic_pressure_pa, mach, weight_n, wing_area_m2):
     """Available (max, min) normal load factor and whether each is lift-limited."""
-    clmax, _ = ac.cl_max(mach)
+    clmax = ac.aero_coefficients(mach)[0][1]
     lift_n = clmax * dynamic_pressure_pa * wing_area_m2 / weight_n
     n_max = np.minimum(ac.load_factor_max, lift_n)
     n_min = np.maximum(ac.load_factor_min, -lift_n)
@@ -40,11 +41,8 @@ def load_factor_limits(ac: Aircraft, dynamic_pressure_pa, mach, weight_n, wing_a
 def trim(ac: Aircraft, dynamic_pressure_pa, mach, load_factor, weight_n, speedbrake,
          wing_area_m2) -> AeroState:
     """Lift L = N_z W, alpha from the linear lift curve, drag from the parabolic polar."""
-    cla, c1 = ac.lift_curve_slope_per_rad(mach)
-    cd0, c2 = ac.cd0(mach)
-    k, c3 = ac.induced_drag_factor(mach)
-    cdsb, c4 = ac.speedbrake_cd(mach)
+    (cla, _, cd0, k, cdsb), clamped = ac.aero_coefficients(mach)
     qs = dynamic_pressure_pa * wing_area_m2
     cl = load_factor * weight_n / qs
     cd = cd0 + k * cl**2 + cdsb * speedbrake
-    return AeroState(cl / cla, cl, cd, qs * cl, qs * cd, c1 | c2 | c3 | c4)
+    return AeroState(cl / cla, cl, cd, qs * cl, qs * cd, clamped)

@@ -17,6 +17,12 @@ from agility_sim.errors import AircraftFileError, UnknownNameError
 from agility_sim.tables import Table1D, Table2D
 from agility_sim.units import TO_SI
 
+#: Order of the stacked aerodynamic tables (all against Mach).
+AERO_FIELDS = ("lift_curve_slope", "cl_max", "cd0", "induced_drag_factor", "speedbrake_cd")
+AERO_RANGES = {"lift_curve_slope": (1e-3, 100.0), "cl_max": (1e-3, 10.0), "cd0": (0.0, 5.0),
+               "induced_drag_factor": (0.0, 10.0), "speedbrake_cd": (0.0, 5.0)}
+THRUST_FIELDS = ("thrust_idle", "thrust_mil", "thrust_max")
+
 BUNDLED_DIR = pathlib.Path(__file__).resolve().parent / "aircraft"
 
 
@@ -34,14 +40,8 @@ class Aircraft:
     load_factor_min: float
     mach_max: float
     alpha_max_rad: float
-    lift_curve_slope_per_rad: Table1D  # (mach)
-    cl_max: Table1D  # (mach)
-    cd0: Table1D  # (mach)
-    induced_drag_factor: Table1D  # (mach)
-    speedbrake_cd: Table1D  # (mach)
-    thrust_idle_n: Table2D  # (altitude_m, mach)
-    thrust_mil_n: Table2D
-    thrust_max_n: Table2D
+    aero: Table1D  #: stacked (mach): AERO_FIELDS
+    thrust_n: Table2D  #: stacked (altitude_m, mach): idle, MIL, max A/B [N]
     tsfc_max_per_s: float  #: fuel flow / thrust at max A/B [1/s] (weight units per s per N)
     tsfc_mil_per_s: float
     roll_rate_max_rad_s: Table2D  # (load_factor, mach)
@@ -49,6 +49,10 @@ class Aircraft:
     g_onset_max_per_s: float
     spool_time_s: float  #: idle to max A/B (and back) at the power-rate limit [s]
     speedbrake_time_s: float  #: stowed to full travel [s]
+
+    def aero_coefficients(self, mach) -> tuple[np.ndarray, np.ndarray]:
+        """(k, *shape) array of AERO_FIELDS at ``mach``, and the clamped mask."""
+        return self.aero(mach)
 
     @property
     def wing_loading_pa(self) -> float:
@@ -125,7 +129,9 @@ class _Reader:
         else:
             values, scale = node, 1.0
         arr = self.array(values, path, lo, hi, 1)
-        if arr.size > 1 and np.any(np.diff(arr) <= 0):
+        if arr.size < 2:
+            raise self._fail(path, "axis needs at least two points")
+        if np.any(np.diff(arr) <= 0):
             raise self._fail(path, "axis must be strictly increasing")
         return arr * scale
 
@@ -175,18 +181,20 @@ def parse_aircraft(data: object, source: str, text: str = "") -> Aircraft:
     mach_aero = r.axis("aerodynamics.mach", 0.0, 10.0)
     n_aero = (mach_aero.size,)
 
-    def aero(field: str, lo: float, hi: float) -> Table1D:
-        return Table1D(mach_aero, r.table(f"aerodynamics.{field}", n_aero, lo, hi))
+    aero = np.stack([r.table(f"aerodynamics.{f}", n_aero, *AERO_RANGES[f]) for f in AERO_FIELDS])
 
     alt = r.axis("propulsion.altitude", -2000.0, 100000.0)
     mach_prop = r.axis("propulsion.mach", 0.0, 10.0)
     shape_prop = (alt.size, mach_prop.size)
 
-    def thrust(field: str) -> Table2D:
-        return Table2D(alt, mach_prop, r.table(f"propulsion.{field}", shape_prop, 0.0, 1e7))
+    thrust = np.stack([r.table(f"propulsion.{f}", shape_prop, 0.0, 1e7) for f in THRUST_FIELDS])
+    if alt.size < 2 or mach_prop.size < 2:
+        raise AircraftFileError(source, "propulsion", "needs two or more altitudes and Machs")
 
     n_roll = r.axis("controls.roll_rate_max.load_factor", -20.0, 20.0)
     m_roll = r.axis("controls.roll_rate_max.mach", 0.0, 10.0)
+    if n_roll.size < 2 or m_roll.size < 2:
+        raise AircraftFileError(source, "controls.roll_rate_max", "needs two or more points per axis")
     roll = r.table("controls.roll_rate_max", (n_roll.size, m_roll.size), 1e-3, 1000.0)
     n_cap = r.axis("controls.roll_capture_time_90.load_factor", -20.0, 20.0)
     cap = r.table("controls.roll_capture_time_90", (n_cap.size,), 1e-3, 100.0)
@@ -202,14 +210,8 @@ def parse_aircraft(data: object, source: str, text: str = "") -> Aircraft:
         load_factor_min=r.scalar("configuration.load_factor_min", -20.0, 0.0),
         mach_max=r.scalar("configuration.mach_max", 0.1, 10.0),
         alpha_max_rad=r.quantity("configuration.alpha_max", 1e-3, 90.0),
-        lift_curve_slope_per_rad=aero("lift_curve_slope", 1e-3, 100.0),
-        cl_max=aero("cl_max", 1e-3, 10.0),
-        cd0=aero("cd0", 0.0, 5.0),
-        induced_drag_factor=aero("induced_drag_factor", 0.0, 10.0),
-        speedbrake_cd=aero("speedbrake_cd", 0.0, 5.0),
-        thrust_idle_n=thrust("thrust_idle"),
-        thrust_mil_n=thrust("thrust_mil"),
-        thrust_max_n=thrust("thrust_max"),
+        aero=Table1D(mach_aero, aero),
+        thrust_n=Table2D(alt, mach_prop, thrust),
         tsfc_max_per_s=r.quantity("propulsion.tsfc_max", 0.0, 10.0),
         tsfc_mil_per_s=r.quantity("propulsion.tsfc_mil", 0.0, 10.0),
         roll_rate_max_rad_s=Table2D(n_roll, m_roll, roll),
@@ -218,14 +220,9 @@ def parse_aircraft(data: object, source: str, text: str = "") -> Aircraft:
         spool_time_s=r.quantity("controls.spool_time", 1e-3, 100.0),
         speedbrake_time_s=r.quantity("controls.speedbrake_time", 1e-3, 100.0),
     )
-    _check_thrust_order(ac, source)
-    return ac
-
-
-def _check_thrust_order(ac: Aircraft, source: str) -> None:
-    """Idle <= MIL <= max A/B at every table point."""
-    idle, mil, mx = ac.thrust_idle_n.z, ac.thrust_mil_n.z, ac.thrust_max_n.z
+    idle, mil, mx = thrust
     if np.any(idle > mil):
         raise AircraftFileError(source, "propulsion.thrust_idle", "must not exceed thrust_mil")
     if np.any(mil > mx):
         raise AircraftFileError(source, "propulsion.thrust_mil", "must not exceed thrust_max")
+    return ac

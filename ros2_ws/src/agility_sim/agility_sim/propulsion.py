@@ -13,13 +13,11 @@ def thrust(ac: Aircraft, altitude_m, mach, throttle, thrust_scale=1.0):
     ``throttle`` is the power level: 0 idle, 0.5 MIL, 1 max A/B; thrust is linear in it
     between idle and MIL and between MIL and max A/B.
     """
-    idle, c1 = ac.thrust_idle_n(altitude_m, mach)
-    mil, c2 = ac.thrust_mil_n(altitude_m, mach)
-    mx, c3 = ac.thrust_max_n(altitude_m, mach)
+    (idle, mil, mx), clamped = ac.thrust_n(altitude_m, mach)
     p = np.clip(throttle, 0.0, 1.0)
     dry = p <= 0.5
     t = np.where(dry, idle + (mil - idle) * (2.0 * p), mil + (mx - mil) * (2.0 * p - 1.0))
     tsfc = np.where(dry, ac.tsfc_mil_per_s, ac.tsfc_mil_per_s
                     + (ac.tsfc_max_per_s - ac.tsfc_mil_per_s) * (2.0 * p - 1.0))
     t = t * thrust_scale
-    return t, tsfc * t, c1 | c2 | c3
+    return t, tsfc * t, clamped

@@ -9,8 +9,8 @@ Parameters common to all maneuvers (design and control-rate overrides, used by s
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import dataclass, field
-from typing import Callable
 
 from agility_sim.errors import InputRangeError, UnknownNameError
 from agility_sim.maneuvers import laws as L

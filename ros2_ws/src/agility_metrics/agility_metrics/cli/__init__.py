@@ -1,0 +1,1 @@
+"""The ``agility`` command line. Each ``*_cmd`` module registers one subcommand."""

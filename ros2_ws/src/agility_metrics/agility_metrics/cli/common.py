@@ -1,0 +1,85 @@
+"""Shared pieces of the command line: errors, aircraft loading, units, JSON output."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import sys
+
+import numpy as np
+from agility_sim.aircraft import Aircraft, load_aircraft
+from agility_sim.errors import AgilityError, InputRangeError
+from agility_sim.units import FT_M
+
+ALT_FT_RANGE = (0.0, 60000.0)
+
+
+class OneLineParser(argparse.ArgumentParser):
+    """An ArgumentParser whose usage errors are one line with exit code 2."""
+
+    def error(self, message: str) -> None:  # noqa: D401 - argparse API
+        sys.stderr.write(f"{self.prog}: error: {message} (see --help)\n")
+        raise SystemExit(2)
+
+
+def fail(message: str) -> None:
+    """Print a one-line error and exit with code 2."""
+    sys.stderr.write(f"agility: error: {message}\n")
+    raise SystemExit(2)
+
+
+def add_aircraft_arg(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--aircraft", default="f99a",
+                   help="bundled aircraft name (f99a) or path to a YAML file (default: f99a)")
+
+
+def get_aircraft(name: str) -> Aircraft:
+    return load_aircraft(name)
+
+
+def check_altitude_ft(value: float) -> float:
+    lo, hi = ALT_FT_RANGE
+    if not (math.isfinite(value) and lo <= value <= hi):
+        raise InputRangeError("--alt-ft", value, f"{lo:g}..{hi:g} ft")
+    return value * FT_M
+
+
+def check_mach(ac: Aircraft, value: float) -> float:
+    if not (math.isfinite(value) and 0.05 <= value < ac.mach_max):
+        raise InputRangeError("--mach", value, f"0.05..{ac.mach_max:g} (the aircraft's Mach limit)")
+    return value
+
+
+def to_jsonable(obj):
+    """Numpy scalars/arrays to plain JSON types; non-finite floats to null."""
+    if isinstance(obj, dict):
+        return {str(k): to_jsonable(v) for k, v in obj.items()}
+    if isinstance(obj, (list, tuple)):
+        return [to_jsonable(v) for v in obj]
+    if isinstance(obj, np.ndarray):
+        return to_jsonable(obj.tolist())
+    if isinstance(obj, (np.bool_, bool)):
+        return bool(obj)
+    if isinstance(obj, (np.integer,)):
+        return int(obj)
+    if isinstance(obj, (float, np.floating)):
+        f = float(obj)
+        return f if math.isfinite(f) else None
+    return obj
+
+
+def print_json(obj) -> None:
+    sys.stdout.write(json.dumps(to_jsonable(obj), indent=2, allow_nan=False) + "\n")
+
+
+def run_guarded(func, args) -> int:
+    """Run a subcommand; user errors become one line on stderr and exit code 2."""
+    try:
+        return int(func(args) or 0)
+    except AgilityError as exc:
+        fail(str(exc))
+    except KeyboardInterrupt:
+        sys.stderr.write("agility: interrupted\n")
+        return 130
+    return 0
