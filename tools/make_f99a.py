@@ -8,8 +8,14 @@ The thesis (Fox 1991) gives the F-99A's configuration (Table 1) but its model cu
 * max-A/B thrust and the induced-drag factor K at M 0.2728, 0.4 and 0.8 (10,000 ft) by
   solving, with the simulator's own force model, McAtee's 1-g acceleration and max-g bleed
   rate of Tables 20-22 (two equations, two unknowns per Mach, C_D0 fixed);
-* everything else (altitude lapse, transonic/supersonic shape, MIL, idle, speed brake,
-  fuel flow) is a typical-fighter assumption, marked [R] in the note.
+* idle thrust and the speed-brake drag coefficient at the same three Machs from the
+  Eidetics axial agility of Tables 10-12: with both P_s states at the same (h, M, N_z = 1),
+  AA = V [(T_max - T_idle) cos(alpha) + q S C_D,SB] / (W dt). The T/W sweep (W fixed,
+  thrust scaled) separates the thrust part (its slope) from the speed-brake part, and
+  dt = 2.0 s is the P_s-state change time (the thesis's Fig. 21): Table 32's
+  Delta P_s = 586.4 ft/s is 2.00 x Table 11's AA of 293.29 ft/s^2 (METRICS.md §3.2);
+* everything else (altitude lapse, transonic/supersonic shape, MIL, fuel flow) is a
+  typical-fighter assumption, marked [R] in the note.
 
 Run: ``tools/env.sh python tools/make_f99a.py`` (prints the fit, writes the YAML).
 """
@@ -34,6 +40,10 @@ H_CAL_FT = 10000.0
 # (Mach, 1-g acceleration [KCAS/s], max-g bleed [KCAS/s]) from Tables 20-22.
 TARGETS = [(0.2728, 19.59, 14.09), (0.4, 20.91, 1.186), (0.8, 21.69, -19.87)]
 T_SL_LBF = 33200.0
+# (Mach, AA at T/W -10 %, 0, +10 % with W fixed [ft/s^2]) from Tables 10-12.
+AA_TARGETS = [(0.2728, 173.126, 190.716, 208.167), (0.4, 266.550, 293.292, 319.877),
+              (0.8, 557.639, 605.419, 653.147)]
+PS_TRANSITION_S = 2.0  # [D] Fig. 21 time to change P_s states: 586.4 / 293.29 (Tables 32, 11)
 
 AERO_MACH = [0.0, 0.2728, 0.4, 0.6, 0.8, 0.9, 1.0, 1.1, 1.2, 1.6, 2.0, 2.5]
 CLA = [4.0, 4.0, 4.0, 4.2, 4.6, 4.9, 4.6, 4.0, 3.6, 3.0, 2.6, 2.3]
@@ -51,8 +61,10 @@ def sigma(h_ft: float) -> float:
     return float(atmosphere(h_ft * FT_M).density_kgpm3 / 1.225)
 
 
-def build(k_cal: list[float], ram_cal: list[float]) -> dict:
-    """The aircraft mapping for given K and max-A/B ram factors at the calibration Machs."""
+def build(k_cal: list[float], ram_cal: list[float], idle_cal: list[float] | None = None,
+          sb_cal: list[float] | None = None) -> dict:
+    """The aircraft mapping for given K and max-A/B ram factors at the calibration Machs,
+    and (optionally) idle thrust at 10,000 ft [lbf] and speed-brake C_D there."""
     k_of = dict(zip([0.2728, 0.4, 0.8], k_cal, strict=True))
     k = [k_of[0.2728], k_of[0.2728], k_of[0.4], 0.5 * (k_of[0.4] + k_of[0.8]), k_of[0.8],
          1.1 * k_of[0.8], 1.3 * k_of[0.8], 1.5 * k_of[0.8], 1.6 * k_of[0.8], 1.9 * k_of[0.8],
@@ -64,7 +76,17 @@ def build(k_cal: list[float], ram_cal: list[float]) -> dict:
     lapse = [sigma(h) ** 0.75 for h in PROP_ALT_FT]
     tmax = [[T_SL_LBF * s * r for r in ram] for s in lapse]
     tmil = [[MIL_FRACTION * t for t in row] for row in tmax]
-    tidle = [[IDLE_FRACTION * T_SL_LBF * s for _ in ram] for s in lapse]
+    if idle_cal is None:
+        tidle = [[IDLE_FRACTION * T_SL_LBF * s for _ in ram] for s in lapse]
+    else:  # idle at 10,000 ft against Mach, lapsed like max A/B; beyond M 0.8 ramped by RAM
+        i0, i1, i2 = idle_cal
+        idle_m = [i0, i0, i1, 0.5 * (i1 + i2), i2] + [i2 * r / ram[4] for r in ram[5:]]
+        s10 = sigma(H_CAL_FT) ** 0.75
+        tidle = [[x * s / s10 for x in idle_m] for s in lapse]
+    sb = list(SB_CD)
+    if sb_cal is not None:
+        s0, s1, s2 = sb_cal
+        sb = [s0, s0, s1, 0.5 * (s1 + s2), s2] + [s2 * c / SB_CD[4] for c in SB_CD[5:]]
     return {
         "name": "F-99A",
         "description": "Fox (1991) AFIT/GAE/ENY/91S-3 hypothetical fighter, reconstructed; "
@@ -84,7 +106,7 @@ def build(k_cal: list[float], ram_cal: list[float]) -> dict:
             "cl_max": {"units": "-", "values": CLMAX},
             "cd0": {"units": "-", "values": CD0},
             "induced_drag_factor": {"units": "-", "values": [float(x) for x in k]},
-            "speedbrake_cd": {"units": "-", "values": SB_CD},
+            "speedbrake_cd": {"units": "-", "values": sb},
         },
         "propulsion": {
             "altitude": {"units": "ft", "values": PROP_ALT_FT},
@@ -104,6 +126,9 @@ def build(k_cal: list[float], ram_cal: list[float]) -> dict:
             "g_onset_max": {"value": 10.0, "units": "g_s"},
             "spool_time": {"value": 4.0, "units": "s"},
             "speedbrake_time": {"value": 1.0, "units": "s"},
+            # Fig. 21, the point AA's P_s-state change time (the simulator's engine spools
+            # at spool_time both ways; read by agility_metrics.point_metrics)
+            "ps_transition_time": {"value": PS_TRANSITION_S, "units": "s"},
         },
     }
 
@@ -145,6 +170,29 @@ def max_load_factor(ac, mach: float) -> float:
     return float(n_hi)
 
 
+def axial_split(ac, mach: float, aa_lo: float, aa_0: float, aa_hi: float):
+    """(idle thrust [lbf], speed-brake C_D) at 10,000 ft that give Tables 10-12's AA.
+
+    Both P_s states at N_z = 1 share alpha, C_D0 and induced drag, so
+    AA = V [(T_max - T_idle) cos(alpha) + q S C_D,SB] / (W dt); the T/W slope (thrust
+    scaled, idle included) is the thrust part, the rest is the speed brake.
+    """
+    from agility_sim import aerodynamics, propulsion
+
+    h = H_CAL_FT * FT_M
+    atm = atmosphere(h)
+    v = mach * atm.speed_of_sound_mps
+    q = 0.5 * atm.density_kgpm3 * v**2
+    t_max = float(propulsion.thrust(ac, h, mach, 1.0)[0])
+    alpha = float(aerodynamics.trim(ac, q, mach, 1.0, ac.weight_n, 0.0,
+                                    ac.wing_area_m2).angle_of_attack_rad)
+    slope = (aa_hi - aa_lo) / 0.2 * FT_M  # m/s^2 per unit thrust scale
+    w_dt = ac.weight_n * PS_TRANSITION_S
+    t_idle = t_max - slope * w_dt / (v * np.cos(alpha))
+    cd_sb = (aa_0 * FT_M - slope) * w_dt / (v * q * ac.wing_area_m2)
+    return t_idle / LBF_N, cd_sb
+
+
 def main() -> int:
     k = [0.16, 0.20, 0.24]
     ram = [1.0, 1.02, 1.16]
@@ -154,22 +202,28 @@ def main() -> int:
                 kk, rr = list(k), list(ram)
                 kk[i], rr[i] = x
                 ac = parse_aircraft(build(kk, rr), "<fit>")
-                return [cas_rates(ac, m, 1.0) - a1g, cas_rates(ac, m, max_load_factor(ac, m)) - bleed]
+                return [cas_rates(ac, m, 1.0) - a1g,
+                        cas_rates(ac, m, max_load_factor(ac, m)) - bleed]
 
             sol = least_squares(resid, [k[i], ram[i]], bounds=([0.01, 0.3], [1.0, 3.0]),
                                 xtol=1e-14, ftol=1e-14)
             k[i], ram[i] = sol.x
-    data = _rounded(build(k, ram))
+    ac = parse_aircraft(build(k, ram), "<fit>")
+    split = [axial_split(ac, *row) for row in AA_TARGETS]
+    data = _rounded(build(k, ram, [x[0] for x in split], [x[1] for x in split]))
     ac = parse_aircraft(data, "<fit>")
     for m, a1g, bleed in TARGETS:
         t = ac.thrust_n(H_CAL_FT * FT_M, m)[0][2] / LBF_N
         print(f"M {m}: T_maxAB={float(t):.0f} lbf "
               f"1g={cas_rates(ac, m, 1.0):.3f} (target {a1g}) "
               f"maxg={cas_rates(ac, m, max_load_factor(ac, m)):.3f} (target {bleed})")
+    for (m, *_), (idle, cd) in zip(AA_TARGETS, split, strict=True):
+        print(f"M {m}: idle (10,000 ft) {idle:.0f} lbf, speed-brake C_D {cd:.4f}")
     import yaml
 
     header = ("# F-99A, reconstructed from Fox (1991). Generated by tools/make_f99a.py; "
-              "see f99a.md.\n# Units are explicit on every quantity and converted to SI on load.\n")
+              "see f99a.md.\n# Units are explicit on every quantity and converted to SI on "
+              "load.\n")
     OUT.write_text(header + yaml.safe_dump(data, sort_keys=False, default_flow_style=None,
                                            width=99))
     print(f"wrote {OUT}")

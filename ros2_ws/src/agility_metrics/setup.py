@@ -21,6 +21,14 @@ setup(
     entry_points={
         'console_scripts': [
             'agility = agility_metrics.cli.main:main',
+            'metric_ta = agility_metrics.nodes.metric_node:main_ta',
+            'metric_aa = agility_metrics.nodes.metric_node:main_aa',
+            'metric_kalviste = agility_metrics.nodes.metric_node:main_kalviste',
+            'metric_dorn = agility_metrics.nodes.metric_node:main_dorn',
+            'metric_herbst = agility_metrics.nodes.metric_node:main_herbst',
+            'metric_pa = agility_metrics.nodes.metric_node:main_pa',
+            'recorder = agility_metrics.nodes.recorder:main',
+            'player = agility_metrics.nodes.player:main',
         ],
     },
 )

@@ -11,6 +11,7 @@ rosidl_generate_interfaces(${PROJECT_NAME}
   "msg/PilotCommand.msg"
   "msg/ManeuverEvent.msg"
   "msg/AgilityMetric.msg"
+  "msg/AgilityMetricArray.msg"
   DEPENDENCIES std_msgs builtin_interfaces
 )
 

@@ -12,10 +12,12 @@ uint32 FLAG_TABLE_CLAMPED = 32       # an aero or propulsion table was evaluated
 uint32 FLAG_MACH_LIMIT = 64          # Mach limit reached: run ended
 uint32 FLAG_GROUND = 128             # altitude reached zero: run ended
 uint32 FLAG_ENDED = 256              # the run has ended (see flags above for why)
+uint32 FLAG_LOW_SPEED = 512          # true airspeed fell below 10 m/s (or the state went non-finite): run ended
 
-std_msgs/Header header               # stamp = sim time; frame_id = "ned"
-uint64 step                          # integration step index, 0 at the initial condition
-float64 time_s                       # sim time since start [s]
+std_msgs/Header header               # stamp = run sim time (monotonic over the card) [s, ns]; frame_id = "ned"
+uint32 maneuver_index                # index of the maneuver in the run's card, 0-based [-]
+uint64 step                          # integration step index within the maneuver, 0 at its initial condition [-]
+float64 time_s                       # sim time since the maneuver start [s]
 
 float64 north_m                      # position north of the start point [m]
 float64 east_m                       # position east of the start point [m]
@@ -30,8 +32,9 @@ float64 bank_angle_rad               # bank angle mu about the velocity vector, 
 float64 roll_rate_rad_s              # bank-angle rate about the velocity vector [rad/s]
 float64 angle_of_attack_rad          # angle of attack alpha [rad]
 float64 pitch_angle_rad              # pitch attitude theta (zero sideslip) [rad]
-float64 load_factor                  # normal load factor N/W = (L + T sin alpha)/W [-]
-float64 load_factor_rate_per_s       # rate of the normal load factor [1/s]
+float64 load_factor                  # load factor N_z = L/W in wind axes [-]
+float64 normal_load_factor           # normal load factor (L + T sin alpha)/W, what turns the flight path [-]
+float64 load_factor_rate_per_s       # rate of the load factor N_z over the last step [1/s]
 float64 load_factor_available        # min(n_max, C_Lmax q S / W) [-]
 float64 lift_n                       # lift L [N]
 float64 drag_n                       # drag D, including speed brake [N]
@@ -42,4 +45,4 @@ float64 specific_energy_m            # h_e = h + V^2/(2 g) [m]
 float64 specific_excess_power_mps    # P_s = dh_e/dt [m/s]
 float64 throttle                     # engine power level: 0 idle, 0.5 MIL, 1 max afterburner [-]
 float64 speedbrake                   # speed-brake position 0 (stowed) .. 1 (full) [-]
-uint32 flags                         # FLAG_* bits
+uint32 flags                         # FLAG_* bits [-]

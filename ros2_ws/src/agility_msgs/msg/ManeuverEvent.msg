@@ -6,8 +6,10 @@ uint8 CAPTURE = 2
 uint8 END = 3
 uint8 ABORT = 4
 
-std_msgs/Header header        # stamp = sim time of the event
-uint64 step                   # simulation step of the event
+std_msgs/Header header        # stamp = run sim time of the event [s, ns]
+uint32 maneuver_index         # index of the maneuver in the run's card, 0-based [-]
+uint64 step                   # simulation step of the event within the maneuver [-]
+float64 time_s                # sim time since the maneuver start [s]
 string maneuver               # maneuver name, e.g. "combat_cycle"
 string phase                  # segment (phase) name, e.g. "turn", "unload"
 uint8 event                   # START, PHASE, CAPTURE, END or ABORT

@@ -8,12 +8,13 @@ uint8 NORMAL_G_ONSET = 1      # normal_value is a load-factor rate command [1/s]
 uint8 POWER_LEVEL = 0         # power_value is a power-level command 0..1 [-], flown with spool dynamics
 uint8 POWER_RATE = 1          # power_value is a power-level rate command [1/s]
 
-std_msgs/Header header        # stamp = sim time the command applies from
-uint64 step                   # simulation step this command is for (lockstep handshake)
-uint8 roll_mode
+std_msgs/Header header        # stamp = run sim time the command applies from [s, ns]
+uint32 maneuver_index         # maneuver of the card this command is for (lockstep handshake) [-]
+uint64 step                   # simulation step this command is for (lockstep handshake) [-]
+uint8 roll_mode               # ROLL_BANK_ANGLE or ROLL_RATE [-]
 float64 roll_value            # [rad] or [rad/s], see roll_mode
-uint8 normal_mode
+uint8 normal_mode             # NORMAL_LOAD_FACTOR or NORMAL_G_ONSET [-]
 float64 normal_value          # [-] or [1/s], see normal_mode
-uint8 power_mode
+uint8 power_mode              # POWER_LEVEL or POWER_RATE [-]
 float64 power_value           # [-] or [1/s], see power_mode
 float64 speedbrake            # speed-brake command 0 (stowed) .. 1 (full) [-]

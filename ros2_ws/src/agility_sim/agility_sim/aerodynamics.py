@@ -29,20 +29,33 @@ class AeroState(NamedTuple):
     table_clamped: np.ndarray
 
 
+def limits_from_lift(ac: Aircraft, lift_load_factor):
+    """Available (max, min) load factor and whether the max is lift-limited, from the
+    lift-limited load factor C_Lmax q S / W: min(n_max, it) and max(n_min, -it)."""
+    n_max = np.minimum(ac.load_factor_max, lift_load_factor)
+    n_min = np.maximum(ac.load_factor_min, -lift_load_factor)
+    return n_max, n_min, lift_load_factor < ac.load_factor_max
+
+
 def load_factor_limits(ac: Aircraft, dynamic_pressure_pa, mach, weight_n, wing_area_m2):
     """Available (max, min) normal load factor and whether each is lift-limited."""
-    clmax = ac.aero_coefficients(mach)[0][1]
-    lift_n = clmax * dynamic_pressure_pa * wing_area_m2 / weight_n
-    n_max = np.minimum(ac.load_factor_max, lift_n)
-    n_min = np.maximum(ac.load_factor_min, -lift_n)
-    return n_max, n_min, lift_n < ac.load_factor_max
+    clmax = ac.aero.fields(mach)[0][1]
+    return limits_from_lift(ac, clmax * dynamic_pressure_pa * wing_area_m2 / weight_n)
+
+
+def trim_coefficients(coefficients, clamped, dynamic_pressure_pa, load_factor, weight_n,
+                      speedbrake, wing_area_m2) -> AeroState:
+    """:func:`trim` with the AERO_FIELDS coefficients at the Mach already looked up."""
+    cla, _, cd0, k, cdsb = coefficients
+    qs = dynamic_pressure_pa * wing_area_m2
+    cl = load_factor * weight_n / qs
+    cd = cd0 + k * cl**2 + cdsb * speedbrake
+    return AeroState(cl / cla, cl, cd, qs * cl, qs * cd, clamped)
 
 
 def trim(ac: Aircraft, dynamic_pressure_pa, mach, load_factor, weight_n, speedbrake,
          wing_area_m2) -> AeroState:
     """Lift L = N_z W, alpha from the linear lift curve, drag from the parabolic polar."""
-    (cla, _, cd0, k, cdsb), clamped = ac.aero_coefficients(mach)
-    qs = dynamic_pressure_pa * wing_area_m2
-    cl = load_factor * weight_n / qs
-    cd = cd0 + k * cl**2 + cdsb * speedbrake
-    return AeroState(cl / cla, cl, cd, qs * cl, qs * cd, clamped)
+    coefficients, clamped = ac.aero.fields(mach)
+    return trim_coefficients(coefficients, clamped, dynamic_pressure_pa, load_factor, weight_n,
+                             speedbrake, wing_area_m2)

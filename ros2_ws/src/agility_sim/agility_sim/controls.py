@@ -1,9 +1,11 @@
 """Pilot-input dynamics: roll, normal load factor, power level and speed brake.
 
 Each input moves toward its command at a rate limit over one step, exactly (no overshoot):
-roll at the roll-rate limit p_max(n, M), load factor at the g-onset limit and within the
-available load factor, power level at 1/spool_time (idle to max A/B in one spool time),
-speed brake at 1/travel_time. The integrator interpolates them linearly within the step.
+roll at the roll-rate limit p_max(n, M) (FLAG_ROLL_RATE_LIMITED whenever the limit binds,
+for a bank-angle command as for a roll-rate command), load factor at the g-onset limit and
+within the available load factor, power level at 1/spool_time (idle to max A/B in one
+spool time), speed brake at 1/travel_time. The integrator interpolates them linearly
+within the step.
 """
 
 from __future__ import annotations
@@ -35,18 +37,28 @@ class InputStep(NamedTuple):
     flags: np.ndarray
 
 
-def sanitize(cmd: Commands, fallback: Commands) -> tuple[Commands, np.ndarray]:
-    """Replace non-finite command values by ``fallback`` ones; return (commands, rejected)."""
-    fields = []
+def bits(condition, flag: int) -> np.ndarray:
+    """``flag`` where ``condition`` holds, else 0 (uint32)."""
+    return np.asarray(condition).astype(np.uint32) * np.uint32(flag)
+
+
+def sanitize(cmd: Commands, fallback) -> tuple[Commands, np.ndarray]:
+    """Replace non-finite command values by ``fallback`` ones; return (commands, rejected).
+
+    ``fallback`` is a Commands, or a callable that returns one (called only when needed).
+    """
+    values = [np.asarray(v) for v in cmd]
+    floats = [i for i, v in enumerate(values) if v.dtype.kind == "f"]
+    total = sum(values[i] for i in floats)
+    if np.all(np.isfinite(total)):  # the usual case: nothing to replace
+        return Commands(*values), np.zeros(np.shape(cmd.roll_value), dtype=bool)
+    safe = fallback() if callable(fallback) else fallback
     rejected = np.zeros(np.shape(cmd.roll_value), dtype=bool)
-    for value, safe in zip(cmd, fallback, strict=True):
-        v = np.asarray(value)
-        if v.dtype.kind == "f":
-            bad = ~np.isfinite(v)
-            rejected = rejected | bad
-            v = np.where(bad, safe, v)
-        fields.append(v)
-    return Commands(*fields), rejected
+    for i in floats:
+        bad = ~np.isfinite(values[i])
+        rejected = rejected | bad
+        values[i] = np.where(bad, safe[i], values[i])
+    return Commands(*values), rejected
 
 
 def step_inputs(
@@ -62,8 +74,7 @@ def step_inputs(
     p_lim = roll_rate_max_rad_s * dt_s
     want = np.where(cmd.roll_mode == ROLL_RATE, cmd.roll_value * dt_s, cmd.roll_value - bank_rad)
     dphi = np.clip(want, -p_lim, p_lim)
-    flags |= np.where((cmd.roll_mode == ROLL_RATE) & (np.abs(want) > p_lim),
-                      FLAG_ROLL_RATE_LIMITED, 0).astype(np.uint32)
+    flags |= bits(np.abs(want) > p_lim, FLAG_ROLL_RATE_LIMITED)  # either mode
     bank1 = bank_rad + dphi
 
     # Normal: a load-factor command flown at the g-onset limit, or a g-onset command.
@@ -75,10 +86,10 @@ def step_inputs(
     dn = np.clip(clamped - load_factor, -dn_lim, dn_lim)
     onset_limited = np.abs(clamped - load_factor) > dn_lim
     n1 = np.clip(load_factor + dn, n_min_avail, n_max_avail)
-    flags |= np.where(onset_limited, FLAG_G_ONSET_LIMITED, 0).astype(np.uint32)
+    flags |= bits(onset_limited, FLAG_G_ONSET_LIMITED)
     limit_hit = was_clamped | (n1 != load_factor + dn)
-    flags |= np.where(limit_hit & lift_limited, FLAG_LIFT_LIMITED, 0).astype(np.uint32)
-    flags |= np.where(limit_hit & ~lift_limited, FLAG_G_LIMITED, 0).astype(np.uint32)
+    flags |= bits(limit_hit & lift_limited, FLAG_LIFT_LIMITED)
+    flags |= bits(limit_hit & ~lift_limited, FLAG_G_LIMITED)
 
     # Power: a level command with spool dynamics (rate limit), or a power-rate command.
     dp_lim = dt_s / spool_time_s
@@ -92,5 +103,5 @@ def step_inputs(
 
     bad_range = ((cmd.power_mode != POWER_RATE) & ((cmd.power_value < 0) | (cmd.power_value > 1))
                  ) | (cmd.speedbrake < 0) | (cmd.speedbrake > 1)
-    flags |= np.where(bad_range, FLAG_COMMAND_REJECTED, 0).astype(np.uint32)
+    flags |= bits(bad_range, FLAG_COMMAND_REJECTED)
     return InputStep(bank1, n1, p1, sb1, flags)

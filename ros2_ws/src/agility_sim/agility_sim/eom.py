@@ -20,16 +20,23 @@ _COS_GAMMA_MIN = 1e-9
 
 
 def derivatives(v_mps, gamma_rad, psi_rad, weight_n, bank_rad, load_factor,
-                thrust_n, drag_n, alpha_rad, fuel_weight_flow_n_s):
-    """Time derivatives (V, gamma, psi, north, east, h, W); ``load_factor`` is N_z = L/W."""
+                thrust_n, drag_n, alpha_rad, fuel_weight_flow_n_s, *, bank_cos_sin=None):
+    """Time derivatives (V, gamma, psi, north, east, h, W); ``load_factor`` is N_z = L/W.
+
+    ``bank_cos_sin`` optionally gives (cos(mu), sin(mu)) already computed (the integrator
+    shares them between RK4 stages at the same instant); ``bank_rad`` is then unused.
+    """
     g = G0_MPS2
     cg = np.cos(gamma_rad)
     sg = np.sin(gamma_rad)
-    cg_safe = np.where(np.abs(cg) < _COS_GAMMA_MIN, np.copysign(_COS_GAMMA_MIN, cg), cg)
-    v_dot = g * (thrust_n * np.cos(alpha_rad) - drag_n) / weight_n - g * sg
+    cmu, smu = (np.cos(bank_rad), np.sin(bank_rad)) if bank_cos_sin is None else bank_cos_sin
+    cg_safe = np.copysign(np.maximum(np.abs(cg), _COS_GAMMA_MIN), cg)
+    g_over_w = g / weight_n
+    v_dot = g_over_w * (thrust_n * np.cos(alpha_rad) - drag_n) - g * sg
     n_total = load_factor + thrust_n * np.sin(alpha_rad) / weight_n
-    gamma_dot = g * (n_total * np.cos(bank_rad) - cg) / v_mps
-    psi_dot = g * n_total * np.sin(bank_rad) / (v_mps * cg_safe)
+    g_over_v = g / v_mps
+    gamma_dot = g_over_v * (n_total * cmu - cg)
+    psi_dot = g_over_v * n_total * smu / cg_safe
     horiz = v_mps * cg
     return (v_dot, gamma_dot, psi_dot, horiz * np.cos(psi_rad), horiz * np.sin(psi_rad),
             v_mps * sg, -fuel_weight_flow_n_s)

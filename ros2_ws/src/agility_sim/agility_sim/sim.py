@@ -16,14 +16,15 @@ from typing import NamedTuple
 import numpy as np
 
 from agility_sim import aerodynamics, controls, propulsion
-from agility_sim.aircraft import Aircraft
-from agility_sim.atmosphere import atmosphere, calibrated_airspeed
+from agility_sim.aircraft import AERO_FIELDS, Aircraft
+from agility_sim.atmosphere import atmosphere, calibrated_airspeed, density_and_speed_of_sound
 from agility_sim.eom import derivatives
 from agility_sim.errors import InputRangeError
 from agility_sim.state import (
     FLAG_COMMAND_REJECTED,
     FLAG_ENDED,
     FLAG_GROUND,
+    FLAG_LIFT_LIMITED,
     FLAG_LOW_SPEED,
     FLAG_MACH_LIMIT,
     FLAG_TABLE_CLAMPED,
@@ -33,6 +34,7 @@ from agility_sim.state import (
     SimState,
     make_commands,
 )
+from agility_sim.tables import Table1D
 from agility_sim.units import G0_MPS2
 
 DT_DEFAULT_S = 0.01
@@ -90,6 +92,7 @@ class Simulation:
         self.dt_s = float(dt_s)
         d = self.design
         self.wing_area_m2 = aircraft.wing_area_m2 * np.asarray(d.wing_area_scale, dtype=float)
+        self._cl_max = Table1D(aircraft.aero.x, aircraft.aero.y[AERO_FIELDS.index("cl_max")])
 
     # -- initial conditions -------------------------------------------------------------
     def initial_state(self, altitude_m, mach, *, flight_path_angle_rad=0.0, heading_rad=0.0,
@@ -160,70 +163,104 @@ class Simulation:
         aero = aerodynamics.trim(ac, q, mach, n, w, sb, self.wing_area_m2)
         return atm, mach, q, t, fuel, aero, c_prop | aero.table_clamped
 
+    def _rates(self, x, n, thr, sb, bank_cos_sin, air=None):
+        """One RK4 stage: atmosphere -> propulsion -> aerodynamics -> equations of motion.
+
+        ``x`` is (V, gamma, psi, h, W); the load factor is held within the available one
+        at this stage's dynamic pressure, min(n_max, C_Lmax q S / W) (and the negative
+        limit), so C_L never exceeds C_Lmax. ``air`` optionally gives the (density, speed
+        of sound, Mach, coefficients, clamped) already evaluated at this point.
+        """
+        ac = self.aircraft
+        v, gam, psi, h, w = x
+        if air is None:
+            rho, sos = density_and_speed_of_sound(h)
+            mach = v / sos
+            coef, c_aero = ac.aero.fields(mach)
+        else:
+            rho, sos, mach, coef, c_aero = air
+        t, fuel, c_prop = propulsion.thrust(ac, h, mach, thr, self.design.thrust_scale)
+        qs = (0.5 * rho * v * v) * self.wing_area_m2
+        lift_limit = coef[1] * qs / w
+        n = np.minimum(np.maximum(n, np.maximum(ac.load_factor_min, -lift_limit)),
+                       np.minimum(ac.load_factor_max, lift_limit))
+        aero = aerodynamics.trim_coefficients(coef, c_aero, qs / self.wing_area_m2, n, w, sb,
+                                              self.wing_area_m2)
+        rates = derivatives(v, gam, psi, w, None, n, t, aero.drag_n, aero.angle_of_attack_rad,
+                            fuel, bank_cos_sin=bank_cos_sin)
+        return rates, c_aero | c_prop
+
     def step(self, state: SimState, cmd: Commands) -> SimState:
         """Advance every active aircraft by one step of ``dt_s`` under ``cmd``."""
         ac, d, dt = self.aircraft, self.design, self.dt_s
-        cmd, rejected = controls.sanitize(cmd, self.hold_commands(state))
+        cmd, rejected = controls.sanitize(cmd, lambda: self.hold_commands(state))
         v0, h0, w0 = state.true_airspeed_mps, state.altitude_m, state.weight_n
-        atm = atmosphere(h0)
-        mach0 = v0 / atm.speed_of_sound_mps
-        q0 = 0.5 * atm.density_kgpm3 * v0**2
-        n_hi, n_lo, lift_lim = aerodynamics.load_factor_limits(ac, q0, mach0, w0, self.wing_area_m2)
-        p_max, _ = ac.roll_rate_max_rad_s(state.load_factor, mach0)
+        rho0, sos0 = density_and_speed_of_sound(h0)
+        mach0 = v0 / sos0
+        coef0, c_aero0 = ac.aero.fields(mach0)
+        n_hi, n_lo, lift_lim = aerodynamics.limits_from_lift(
+            ac, coef0[1] * (0.5 * rho0 * v0 * v0) * self.wing_area_m2 / w0)
+        p_max, _ = ac.roll_rate_max_rad_s.fields(state.load_factor, mach0)
         inp = controls.step_inputs(
             cmd, state.bank_angle_rad, state.load_factor, state.throttle, state.speedbrake,
-            p_max * d.roll_rate_scale, ac.g_onset_max_per_s * d.g_onset_scale,
+            p_max[0] * d.roll_rate_scale, ac.g_onset_max_per_s * d.g_onset_scale,
             ac.spool_time_s * d.spool_time_scale, ac.speedbrake_time_s, n_hi, n_lo, lift_lim, dt,
         )
-        x0 = (v0, state.flight_path_angle_rad, state.heading_rad, state.north_m, state.east_m,
-              h0, w0)
-        a0 = (state.bank_angle_rad, state.load_factor, state.throttle, state.speedbrake)
-        a1 = (inp.bank_angle_rad, inp.load_factor, inp.throttle, inp.speedbrake)
-        clamped = np.zeros(np.shape(v0), dtype=bool)
+        # The inputs move linearly across the step: at its start, middle (RK4 stages 2 and
+        # 3 share it) and end.
+        u0 = (state.bank_angle_rad, state.load_factor, state.throttle, state.speedbrake)
+        u1 = (inp.bank_angle_rad, inp.load_factor, inp.throttle, inp.speedbrake)
+        um = tuple(a + 0.5 * (b - a) for a, b in zip(u0, u1, strict=True))
+        trig = [(np.cos(u[0]), np.sin(u[0])) for u in (u0, um, u1)]
 
-        def f(x, s):
-            nonlocal clamped
-            phi, n, thr, sb = (u0 + s * (u1 - u0) for u0, u1 in zip(a0, a1, strict=True))
-            _, _, _, t, fuel, aero, c = self._forces(x[0], x[5], x[6], n, thr, sb)
-            clamped = clamped | c
-            return derivatives(x[0], x[1], x[2], x[6], phi, n, t, aero.drag_n,
-                               aero.angle_of_attack_rad, fuel)
+        x0 = (v0, state.flight_path_angle_rad, state.heading_rad, h0, w0)
+        half = 0.5 * dt
+        k1, c1 = self._rates(x0, *u0[1:], trig[0], air=(rho0, sos0, mach0, coef0, c_aero0))
+        x = tuple(a + half * k for a, k in zip(x0, _fed_back(k1), strict=True))
+        k2, c2 = self._rates(x, *um[1:], trig[1])
+        x = tuple(a + half * k for a, k in zip(x0, _fed_back(k2), strict=True))
+        k3, c3 = self._rates(x, *um[1:], trig[1])
+        x = tuple(a + dt * k for a, k in zip(x0, _fed_back(k3), strict=True))
+        k4, c4 = self._rates(x, *u1[1:], trig[2])
+        sixth = dt / 6.0
+        start = (v0, x0[1], x0[2], state.north_m, state.east_m, h0, w0)
+        x1 = tuple(a + sixth * (p + 2.0 * (q + r) + s)
+                   for a, p, q, r, s in zip(start, k1, k2, k3, k4, strict=True))
+        v1, h1, w1 = x1[0], x1[5], x1[6]
 
-        k1 = f(x0, 0.0)
-        k2 = f(tuple(x + 0.5 * dt * k for x, k in zip(x0, k1, strict=True)), 0.5)
-        k3 = f(tuple(x + 0.5 * dt * k for x, k in zip(x0, k2, strict=True)), 0.5)
-        k4 = f(tuple(x + dt * k for x, k in zip(x0, k3, strict=True)), 1.0)
-        x1 = tuple(x + dt / 6.0 * (a + 2.0 * b + 2.0 * c + e)
-                   for x, a, b, c, e in zip(x0, k1, k2, k3, k4, strict=True))
+        # The load factor state stays within the available one at the new (q, M).
+        rho1, sos1 = density_and_speed_of_sound(h1)
+        mach1 = v1 / sos1
+        cl_max1, _ = self._cl_max.fields(mach1)
+        n_hi1, n_lo1, _ = aerodynamics.limits_from_lift(
+            ac, cl_max1[0] * (0.5 * rho1 * v1 * v1) * self.wing_area_m2 / w1)
+        n1 = np.minimum(np.maximum(inp.load_factor, n_lo1), n_hi1)
 
         active = (np.asarray(state.flags) & FLAG_ENDED) == 0
-        flags = inp.flags | np.where(rejected, FLAG_COMMAND_REJECTED, 0).astype(np.uint32)
-        flags |= np.where(clamped, FLAG_TABLE_CLAMPED, 0).astype(np.uint32)
-        v1, h1 = x1[0], x1[5]
-        mach1 = v1 / atmosphere(h1).speed_of_sound_mps
-        bad = ~np.all(np.isfinite(np.stack(np.broadcast_arrays(*x1))), axis=0)
-        flags |= np.where(mach1 >= ac.mach_max, FLAG_MACH_LIMIT | FLAG_ENDED, 0).astype(np.uint32)
-        flags |= np.where(h1 <= 0.0, FLAG_GROUND | FLAG_ENDED, 0).astype(np.uint32)
-        flags |= np.where((v1 < MIN_AIRSPEED_MPS) | bad, FLAG_LOW_SPEED | FLAG_ENDED,
-                          0).astype(np.uint32)
+        flags = inp.flags | controls.bits(rejected, FLAG_COMMAND_REJECTED)
+        flags |= controls.bits(c1 | c2 | c3 | c4, FLAG_TABLE_CLAMPED)
+        flags |= controls.bits(n1 != inp.load_factor, FLAG_LIFT_LIMITED)
+        total = x1[0] + x1[1] + x1[2] + x1[3] + x1[4] + x1[5] + x1[6]
+        flags |= controls.bits(mach1 >= ac.mach_max, FLAG_MACH_LIMIT | FLAG_ENDED)
+        flags |= controls.bits(h1 <= 0.0, FLAG_GROUND | FLAG_ENDED)
+        flags |= controls.bits((v1 < MIN_AIRSPEED_MPS) | ~np.isfinite(total),
+                               FLAG_LOW_SPEED | FLAG_ENDED)
         # A step that ends a run is not taken: the state stays at its last valid values.
         take = active & ((flags & FLAG_ENDED) == 0)
-
-        def sel(new, old):
-            return np.where(take, new, old)
-
-        return SimState(
-            time_s=sel(state.time_s + dt, state.time_s),
-            step=np.where(take, state.step + 1, state.step),
-            true_airspeed_mps=sel(v1, v0), flight_path_angle_rad=sel(x1[1], x0[1]),
-            heading_rad=sel(x1[2], x0[2]), north_m=sel(x1[3], x0[3]), east_m=sel(x1[4], x0[4]),
-            altitude_m=sel(h1, h0), weight_n=sel(x1[6], w0),
-            bank_angle_rad=sel(inp.bank_angle_rad, a0[0]), load_factor=sel(inp.load_factor, a0[1]),
-            throttle=sel(inp.throttle, a0[2]), speedbrake=sel(inp.speedbrake, a0[3]),
-            roll_rate_rad_s=sel((inp.bank_angle_rad - a0[0]) / dt, 0.0),
-            load_factor_rate_per_s=sel((inp.load_factor - a0[1]) / dt, 0.0),
-            flags=np.where(active, flags, state.flags).astype(np.uint32),
+        new = SimState(
+            time_s=state.time_s + dt, step=state.step + 1,
+            true_airspeed_mps=v1, flight_path_angle_rad=x1[1], heading_rad=x1[2],
+            north_m=x1[3], east_m=x1[4], altitude_m=h1, weight_n=w1,
+            bank_angle_rad=inp.bank_angle_rad, load_factor=n1, throttle=inp.throttle,
+            speedbrake=inp.speedbrake, roll_rate_rad_s=(inp.bank_angle_rad - u0[0]) / dt,
+            load_factor_rate_per_s=(n1 - u0[1]) / dt, flags=flags,
         )
+        if np.all(take):
+            return new
+        old = state._replace(roll_rate_rad_s=np.zeros_like(v0),
+                             load_factor_rate_per_s=np.zeros_like(v0))
+        fields = [np.where(take, a, b) for a, b in zip(new[:-1], old[:-1], strict=True)]
+        return SimState(*fields, flags=np.where(active, flags, state.flags).astype(np.uint32))
 
     # -- derived quantities ---------------------------------------------------------
     def outputs(self, state: SimState) -> Outputs:
@@ -251,6 +288,11 @@ class Simulation:
             specific_excess_power_mps=ps, throttle=state.throttle, speedbrake=state.speedbrake,
             flags=state.flags,
         )
+
+
+def _fed_back(k):
+    """The rates of the state components the stage rates depend on: (V, gamma, psi, h, W)."""
+    return k[0], k[1], k[2], k[5], k[6]
 
 
 def end_reason(flags: int) -> str:

@@ -20,6 +20,7 @@ from agility_metrics.cli.common import (
     get_aircraft,
     print_json,
 )
+from agility_metrics.maneuver_metrics import compute_maneuver_metrics, metric_context
 from agility_metrics.trajectory import trajectory_outputs
 
 
@@ -27,7 +28,8 @@ def _maneuver_help() -> str:
     lines = ["maneuvers and their parameters (--set name=value):"]
     for spec in MANEUVERS.values():
         params = ", ".join(f"{k}={v[0]:g}" for k, v in spec.params.items())
-        lines.append(f"  {spec.name}: {spec.summary} [M {spec.mach:g}, {spec.altitude_ft:,.0f} ft]")
+        lines.append(f"  {spec.name}: {spec.summary} "
+                     f"[M {spec.mach:g}, {spec.altitude_ft:,.0f} ft]")
         lines.append(f"      {params}")
     common = ", ".join(f"{k}={v[0]:g}" for k, v in COMMON_PARAMS.items())
     lines.append(f"  all maneuvers: {common}")
@@ -39,7 +41,8 @@ def register(sub) -> None:
 
     p = sub.add_parser("fly", help="fly a maneuver (node graph by default, or --headless)",
                        description="Fly a maneuver of the library on an aircraft model.",
-                       epilog=_maneuver_help(), formatter_class=argparse.RawDescriptionHelpFormatter)
+                       epilog=_maneuver_help(),
+                       formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("maneuver", help="maneuver name (see below)")
     add_aircraft_arg(p)
     p.add_argument("--alt-ft", type=float, default=None, help="initial altitude [ft]")
@@ -107,7 +110,31 @@ def run_summary(run: FlightRun, history: dict[str, np.ndarray]) -> dict:
         "end_reason": run.reason[0],
         "events": events,
         "trajectory": trajectory_outputs(history),
+        "metrics": flight_metrics(run, history, events),
     }
+
+
+def flight_metrics(run: FlightRun, history: dict[str, np.ndarray], events: list[dict]) -> dict:
+    """The maneuver's metrics as {name: {value, valid, reason, units, window, condition}}."""
+    ctx = metric_context(run.aircraft, run.maneuver.name, history, run.maneuver.params)
+    results = compute_maneuver_metrics(run.maneuver.name, history, events, ctx)
+    return {name: {k: v for k, v in r._asdict().items() if k != "name"}
+            for name, r in results.items()}
+
+
+def _metric_text(name: str, m: dict) -> str:
+    """One metric for the human-readable summary, in the thesis's units."""
+    value, units = m["value"], m["units"]
+    edge = {"m*s": (1 / FT_M, "ft*s"), "m": (1 / FT_M, "ft"), "m/s": (1 / FT_M, "ft/s"),
+            "m/s^2": (1 / FT_M, "ft/s^2"), "m/s^3": (1 / FT_M, "ft/s^3"),
+            "rad": (deg(1.0), "deg"), "rad/s": (deg(1.0), "deg/s"),
+            "rad/s^2": (deg(1.0), "deg/s^2"), "1/(m*s)": (FT_M, "1/(ft*s)"),
+            "1/(m^2*s^2)": (FT_M**2, "1/(ft*s)^2"), "Pa": (1 / 47.880259, "lb/ft^2")}
+    factor, shown = edge.get(units, (1.0, units))
+    text = "n/a" if value is None or not np.isfinite(value) else f"{value * factor:.5g} {shown}"
+    note = "" if m["valid"] and not m["reason"] else f"  [{'' if m['valid'] else 'INVALID: '}" \
+        f"{m['reason']}]"
+    return f"  {name:<34} {text}{note}"
 
 
 def print_summary(summary: dict) -> None:
@@ -120,6 +147,10 @@ def print_summary(summary: dict) -> None:
           f"{t['altitude_m'] / FT_M:,.0f} ft, gamma {deg(t['flight_path_angle_rad']):.1f} deg")
     print(f"  down-range {t['downrange_m'] / FT_M:,.1f} ft, radial distance "
           f"{t['radial_distance_m'] / FT_M:,.1f} ft, energy ratio {t['energy_ratio']:.4f}")
+    if summary.get("metrics"):
+        print("  metrics:")
+        for name, m in summary["metrics"].items():
+            print(_metric_text(name, m))
 
 
 def run(args) -> int:

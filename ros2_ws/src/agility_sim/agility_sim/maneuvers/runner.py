@@ -86,12 +86,20 @@ class ManeuverRunner:
             events.append(self._event(out, i, phase, EVENT_ABORT, "time limit reached"))
         self.done = self.done | ended | timeout
 
+        # Each aircraft makes at most one transition per step (its events stay ordered), and
+        # every aircraft's triggers are checked every step, whatever segment the others fly:
+        # a batch behaves exactly as its members flown one by one.
+        segment_now = self.segment.copy()
         for j, seg in enumerate(segs):
             # A segment runs at least one step, so its own commands are in force first.
-            mask = (self.segment == j) & ~self.done & (out.time_s > ctx.segment_start.time_s)
+            mask = (segment_now == j) & ~self.done & (out.time_s > ctx.segment_start.time_s)
             if not np.any(mask):
                 continue
-            fired = seg.until(out, _masked(ctx, mask)) & mask
+            before = dict(ctx.timers)
+            fired = seg.until(out, ctx) & mask
+            # Hold timers advance only for the aircraft that fly this segment.
+            for key, t in ctx.timers.items():
+                ctx.timers[key] = np.where(mask, t, before.get(key, 0.0))
             if not np.any(fired):
                 continue
             for i in np.flatnonzero(np.ravel(fired)):
@@ -109,8 +117,6 @@ class ManeuverRunner:
             # A new segment starts its hold timers afresh.
             for key in list(ctx.timers):
                 ctx.timers[key] = np.where(fired, 0.0, ctx.timers[key])
-            if np.any(fired & ~last):
-                break  # one transition per step keeps events ordered per aircraft
         self.cmd = self._commands(out)
         ctx.previous = out
         return self.cmd, events
@@ -134,13 +140,6 @@ class ManeuverRunner:
         return Commands(**{k: fields[k].astype(v.dtype) for k, v in cmd._asdict().items()})
 
 
-def _masked(ctx: Context, mask) -> Context:
-    """The context with hold timers restricted to the aircraft in ``mask``."""
-    for key in list(ctx.timers):
-        ctx.timers[key] = np.where(mask, ctx.timers[key], 0.0)
-    return ctx
-
-
 # ---- the headless executive ------------------------------------------------------------
 def design_of(maneuver: Maneuver) -> Design:
     p = maneuver.params
@@ -160,13 +159,13 @@ def setup(maneuver: Maneuver, aircraft: Aircraft, dt_s: float = 0.01, mach=None,
     state = sim.initial_state(h, m, throttle=maneuver.initial.throttle, weight_n=w)
     ini = maneuver.initial
     n = np.full(np.shape(state.time_s), ini.load_factor)
-    if np.any(np.isinf(n)):
-        atm = atmosphere(state.altitude_m)
-        q = 0.5 * atm.density_kgpm3 * state.true_airspeed_mps**2
-        n_hi, _, _ = aerodynamics.load_factor_limits(aircraft, q, m, state.weight_n,
-                                                      sim.wing_area_m2)
-        n = np.where(np.isinf(n), n_hi, n)
-    n = np.minimum(n, aircraft.load_factor_max)
+    # The initial load factor is within the available one, min(n_max, C_Lmax q S / W),
+    # like every later one (inf = the maximum available).
+    atm = atmosphere(state.altitude_m)
+    q = 0.5 * atm.density_kgpm3 * state.true_airspeed_mps**2
+    n_hi, _, _ = aerodynamics.load_factor_limits(aircraft, q, m, state.weight_n,
+                                                  sim.wing_area_m2)
+    n = np.minimum(n, n_hi)
     state = state._replace(load_factor=n,
                            flight_path_angle_rad=np.full_like(n, ini.flight_path_angle_rad))
     if ini.level_bank:  # the bank of a level turn, with the thrust's normal force included

@@ -1,0 +1,1 @@
+"""The agility_metrics nodes: live metric nodes, the recorder and the player."""

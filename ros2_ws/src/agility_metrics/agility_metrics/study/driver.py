@@ -1,0 +1,194 @@
+"""Run the study matrix: headless batches or graph runs, in parallel, resumable.
+
+* Finished runs (a record with the same content key) are reused, so a rerun resumes.
+* Headless: batches (see :mod:`headless`) are spread over ``jobs`` worker processes.
+* Graph: every run is one node-graph flight recorded to a bag, ``jobs`` at a time, each
+  worker process in its own ROS domain.
+* A run that fails is recorded as failed with its reason; the others continue.
+"""
+
+from __future__ import annotations
+
+import os
+import sys
+import time
+import traceback
+from collections.abc import Callable, Sequence
+from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wait
+from dataclasses import dataclass
+from pathlib import Path
+
+from agility_metrics.study.matrix import RunSpec
+from agility_metrics.study.records import RunRecord, is_finished, write_record
+
+#: ROS domain ids given to graph workers: base + worker slot (0..232 are valid ids)
+DOMAIN_BASE = 120
+
+
+@dataclass(frozen=True)
+class Outcome:
+    run_id: str
+    status: str  #: completed / aborted / failed / reused
+    reason: str
+    wall_s: float
+
+
+def _failed(spec: RunSpec, aircraft: str, mode: str, reason: str) -> RunRecord:
+    return RunRecord(spec, "failed", reason, aircraft, 0.0, mode, 0.0)
+
+
+def record_of(flown, aircraft_name: str, mode: str, dt_s: float, measure: bool = True,
+              aircraft=None, bag: str = "") -> RunRecord:
+    """A run record from a flight: outputs and (optionally) its metrics, measured now."""
+    from agility_metrics.study.measure import measure_run
+    from agility_metrics.trajectory import trajectory_outputs
+
+    status = "completed" if flown.completed else "aborted"
+    rec = RunRecord(flown.spec, status, flown.reason, aircraft_name, dt_s, mode, flown.wall_s,
+                    flown.history, flown.events, {}, trajectory_outputs(flown.history), bag)
+    if measure:
+        rec.metrics = measure_run(rec, aircraft)
+    return rec
+
+
+def headless_worker(specs: Sequence[RunSpec], aircraft_name: str, bags: str, dt_s: float,
+                    write_bags: bool = True) -> list[Outcome]:
+    """Fly one batch headless, measure and record each run (in a worker process)."""
+    from agility_sim.aircraft import load_aircraft
+
+    from agility_metrics.study.headless import fly_batch, fly_one
+
+    ac = load_aircraft(aircraft_name)
+    try:
+        flown = fly_batch(specs, ac, dt_s)
+    except Exception:  # noqa: BLE001 - one bad run must not take the batch down: retry singly
+        flown = []
+        for s in specs:
+            try:
+                flown.append(fly_one(s, ac, dt_s))
+            except Exception as exc:  # noqa: BLE001
+                flown.append(exc)
+    out = []
+    for s, f in zip(specs, flown, strict=True):
+        if isinstance(f, Exception):
+            rec = _failed(s, aircraft_name, "headless", f"{type(f).__name__}: {f}")
+        else:
+            try:
+                rec = record_of(f, aircraft_name, "headless", dt_s, aircraft=ac)
+            except Exception as exc:  # noqa: BLE001
+                rec = _failed(s, aircraft_name, "headless", f"{type(exc).__name__}: {exc}")
+                traceback.print_exc(file=sys.stderr)
+            if write_bags and rec.status != "failed":
+                from agility_metrics.study import bagio
+
+                try:
+                    rec.bag = bagio.write_bag_if_available(bags, rec, ac)
+                except Exception as exc:  # noqa: BLE001 - the flight stands; say why no bag
+                    rec.reason += f" (bag not written: {type(exc).__name__}: {exc})"
+        write_record(bags, rec)
+        out.append(Outcome(s.run_id, rec.status, rec.reason, rec.wall_s))
+    return out
+
+
+def graph_worker(spec: RunSpec, aircraft_name: str, bags: str, dt_s: float,
+                 slot: int) -> list[Outcome]:
+    """Fly one run through the node graph in this process's own ROS domain."""
+    os.environ["ROS_DOMAIN_ID"] = str(DOMAIN_BASE + slot)
+    os.environ.setdefault("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
+    from agility_metrics.study import graphrun
+
+    try:
+        rec = graphrun.fly_spec(spec, aircraft_name, Path(bags), dt_s)
+    except Exception as exc:  # noqa: BLE001
+        rec = _failed(spec, aircraft_name, "graph", f"{type(exc).__name__}: {exc}")
+    write_record(bags, rec)
+    return [Outcome(spec.run_id, rec.status, rec.reason, rec.wall_s)]
+
+
+def run_matrix(specs: Sequence[RunSpec], bags: str | Path, aircraft: str = "f99a",
+               jobs: int | None = None, headless: bool = True, dt_s: float = 0.01,
+               resume: bool = True, progress: Callable[[Outcome], None] | None = None,
+               ) -> list[Outcome]:
+    """Fly every run not yet finished under ``bags``; report each outcome as it arrives."""
+    bags = str(bags)
+    Path(bags).mkdir(parents=True, exist_ok=True)
+    outcomes: list[Outcome] = []
+    todo = []
+    for s in specs:
+        if resume and is_finished(bags, s):
+            o = Outcome(s.run_id, "reused", "finished bag reused", 0.0)
+            outcomes.append(o)
+            if progress:
+                progress(o)
+        else:
+            todo.append(s)
+    jobs = max(1, jobs or os.cpu_count() or 1)
+    if headless:
+        from agility_metrics.study.headless import group_runs
+
+        # small batches keep every worker busy; a batch costs about as much as one run
+        size = max(1, -(-len(todo) // (jobs * 2))) if jobs > 1 else 64
+        tasks = [(headless_worker, (g, aircraft, bags, dt_s)) for g in group_runs(todo, size)]
+    else:
+        tasks = [(graph_worker, (s, aircraft, bags, dt_s)) for s in todo]
+    if not tasks:
+        return outcomes
+    if jobs == 1:
+        for fn, args in tasks:
+            extra = (0,) if fn is graph_worker else ()
+            for o in _guard(fn, args + extra, _runs_of(fn, args)):
+                outcomes.append(o)
+                if progress:
+                    progress(o)
+        return outcomes
+    with ProcessPoolExecutor(max_workers=jobs) as pool:
+        pending: dict[Future, list[RunSpec]] = {}
+        free = list(range(jobs))
+        queue = list(tasks)
+
+        def submit() -> None:
+            while queue and free:
+                fn, args = queue.pop(0)
+                slot = free.pop(0)
+                extra = (slot,) if fn is graph_worker else ()
+                fut = pool.submit(fn, *args, *extra)
+                fut.slot = slot  # type: ignore[attr-defined]
+                pending[fut] = _runs_of(fn, args)
+
+        submit()
+        while pending:
+            done, _ = wait(pending, return_when=FIRST_COMPLETED)
+            for fut in done:
+                runs = pending.pop(fut)
+                free.append(fut.slot)  # type: ignore[attr-defined]
+                try:
+                    got = fut.result()
+                except Exception as exc:  # noqa: BLE001 - a crashed worker fails its runs
+                    got = []
+                    for s in runs:
+                        write_record(bags, _failed(s, aircraft, "headless" if headless else
+                                                   "graph", f"worker crashed: {exc}"))
+                        got.append(Outcome(s.run_id, "failed", f"worker crashed: {exc}", 0.0))
+                for o in got:
+                    outcomes.append(o)
+                    if progress:
+                        progress(o)
+            submit()
+    return outcomes
+
+
+def _runs_of(fn, args) -> list[RunSpec]:
+    return list(args[0]) if fn is headless_worker else [args[0]]
+
+
+def _guard(fn, args, runs: list[RunSpec]) -> list[Outcome]:
+    try:
+        return fn(*args)
+    except Exception as exc:  # noqa: BLE001
+        return [Outcome(s.run_id, "failed", f"{type(exc).__name__}: {exc}", 0.0) for s in runs]
+
+
+def timed(fn, *args, **kw):
+    t0 = time.perf_counter()
+    out = fn(*args, **kw)
+    return out, time.perf_counter() - t0

@@ -1,0 +1,139 @@
+"""One study run on disk: its specification, time history, events and outcome.
+
+Each run is a directory ``<bags>/<run_id>/``. When the project's bag module
+(``agility_metrics.bag``) can write it, the run is a rosbag2 bag whose metadata names the
+run and its variation; otherwise (or in addition) ``study_run.json`` and ``history.npz``
+hold the same content. ``study_run.json`` is written last, so a directory without it is
+an unfinished run and a rerun flies it again.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import os
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from agility_metrics.study.matrix import RunSpec
+
+RECORD_FILE = "study_run.json"
+HISTORY_FILE = "history.npz"
+FORMAT_VERSION = 1
+
+
+@dataclass
+class RunRecord:
+    """A run's content, as written and as read back."""
+
+    spec: RunSpec
+    status: str  #: "completed", "aborted" (maneuver ended early) or "failed" (no result)
+    reason: str
+    aircraft: str
+    dt_s: float
+    mode: str  #: "headless" or "graph"
+    wall_s: float
+    history: dict[str, np.ndarray] = field(default_factory=dict)
+    events: list[dict] = field(default_factory=list)
+    metrics: dict[str, dict] = field(default_factory=dict)  #: measured at run time (SI)
+    outputs: dict[str, float] = field(default_factory=dict)  #: trajectory outputs (SI)
+    bag: str = ""  #: the rosbag2 directory (relative to the run directory), if written
+    history_source: str = ""  #: where a read record's history came from (bag / npz)
+
+    def meta(self) -> dict:
+        return {"format": FORMAT_VERSION, "spec": self.spec.to_json(), "status": self.status,
+                "reason": self.reason, "aircraft": self.aircraft, "dt_s": self.dt_s,
+                "mode": self.mode, "wall_s": self.wall_s, "events": self.events,
+                "metrics": self.metrics, "outputs": self.outputs, "bag": self.bag}
+
+
+def _clean(obj):
+    if isinstance(obj, dict):
+        return {str(k): _clean(v) for k, v in obj.items()}
+    if isinstance(obj, (list, tuple)):
+        return [_clean(v) for v in obj]
+    if isinstance(obj, (np.floating, float)):
+        f = float(obj)
+        return f if math.isfinite(f) else None
+    if isinstance(obj, (np.integer,)):
+        return int(obj)
+    if isinstance(obj, np.bool_):
+        return bool(obj)
+    return obj
+
+
+def run_dir(root: str | Path, run_id: str) -> Path:
+    return Path(root) / run_id
+
+
+def write_record(root: str | Path, rec: RunRecord) -> Path:
+    """Write ``rec`` under ``root``; the JSON goes last (atomically) and marks it finished."""
+    d = run_dir(root, rec.spec.run_id)
+    d.mkdir(parents=True, exist_ok=True)
+    if rec.history:
+        tmp = d / (HISTORY_FILE + ".tmp.npz")
+        np.savez_compressed(tmp, **{k: np.asarray(v) for k, v in rec.history.items()})
+        os.replace(tmp, d / HISTORY_FILE)
+    tmp = d / (RECORD_FILE + ".tmp")
+    tmp.write_text(json.dumps(_clean(rec.meta()), indent=1, allow_nan=False))
+    os.replace(tmp, d / RECORD_FILE)
+    return d
+
+
+def read_record(d: str | Path, with_history: bool = True, prefer_bag: bool = True) -> RunRecord:
+    """Read a run directory written by :func:`write_record`.
+
+    The time history comes from the run's bag when it has one (and ``prefer_bag``); the
+    ``history.npz`` copy is the fallback (no bag module, or an unreadable bag: then
+    ``history_source`` in the record's reason says so).
+    """
+    d = Path(d)
+    meta = json.loads((d / RECORD_FILE).read_text())
+    history: dict[str, np.ndarray] = {}
+    source = ""
+    if with_history:
+        if prefer_bag and meta.get("bag"):
+            try:
+                history = _history_from_bag(d / meta["bag"])
+                source = "bag"
+            except Exception as exc:  # noqa: BLE001 - fall back to the npz copy, say why
+                source = f"history.npz (bag unreadable: {exc})"
+        if not history and (d / HISTORY_FILE).exists():
+            with np.load(d / HISTORY_FILE) as z:
+                history = {k: z[k] for k in z.files}
+            source = source or "history.npz"
+    rec = RunRecord(RunSpec.from_json(meta["spec"]), meta["status"], meta["reason"],
+                    meta["aircraft"], float(meta["dt_s"]), meta["mode"], float(meta["wall_s"]),
+                    history, meta.get("events", []), meta.get("metrics", {}),
+                    {k: (math.nan if v is None else float(v))
+                     for k, v in meta.get("outputs", {}).items()}, meta.get("bag", ""))
+    rec.history_source = source
+    return rec
+
+
+def _history_from_bag(path: Path) -> dict[str, np.ndarray]:
+    """The AircraftState time history of a recorded bag (SI channel names)."""
+    from agility_metrics.study import bagio
+
+    return bagio.read_history(path)
+
+
+def is_finished(root: str | Path, spec: RunSpec) -> bool:
+    """A finished run of the same content (a failed one is flown again)."""
+    f = run_dir(root, spec.run_id) / RECORD_FILE
+    if not f.exists():
+        return False
+    try:
+        meta = json.loads(f.read_text())
+    except (OSError, ValueError):
+        return False
+    return (meta.get("status") in ("completed", "aborted")
+            and meta.get("spec", {}).get("content_key") == spec.content_key())
+
+
+def list_runs(root: str | Path) -> list[Path]:
+    """Every run directory under ``root`` with a record, sorted by name."""
+    root = Path(root)
+    return sorted(p.parent for p in root.glob(f"*/{RECORD_FILE}"))

@@ -1,0 +1,309 @@
+"""The study's outputs from a set of run records: Tables 2-33, the correlation, the charts
+and a comparison report (thesis value, ours, difference; slope-sign agreement; baselines).
+
+Targets [issue 5]: the signs of >= 80 % of Tables 3-6's slopes agree; the baseline
+trajectory outputs are within 10 %.
+"""
+
+from __future__ import annotations
+
+import csv
+import functools
+import json
+import math
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from agility_metrics.study.correlate import Bar, Figure, figure_bars, figures
+from agility_metrics.study.fit import Fit, fit_series, signs_agree
+from agility_metrics.study.layout import SlopeKey, slope_tables, thesis_series
+from agility_metrics.study.results import ResultSet
+from agility_metrics.study.settings import ALL_SETTINGS, TRAJECTORIES
+from agility_metrics.study.tables import (
+    SLOPE_TABLES,
+    diff_pct,
+    write_ours_layout,
+    write_slope_table,
+    write_value_table,
+)
+from agility_metrics.study.thesis_tables import (
+    CONTROL_COLUMNS,
+    DESIGN_MODES,
+    LEVELS_DESIGN_PCT,
+    SLOPE_TABLE_OF_TRAJECTORY,
+    TABLES,
+    thesis_table,
+)
+
+SIGN_TARGET = 0.80
+BASELINE_TOLERANCE = 0.10
+#: (table, block variation) of each baseline column compared against the 10 % target
+BASELINES = ((23, "tw_w_fixed"), (24, "tw_w_fixed"), (25, "tw_w_fixed"), (26, "g_onset"),
+             (27, "roll_rate"), (28, "g_onset"), (28, "power_time"))
+
+
+@dataclass
+class Summary:
+    """Headline numbers of a comparison."""
+
+    sign_cells: int = 0
+    sign_agree: int = 0
+    sign_by_table: dict[int, tuple[int, int]] = field(default_factory=dict)
+    sign_by_section: dict[str, tuple[int, int]] = field(default_factory=dict)
+    baseline_cells: int = 0
+    baseline_within: int = 0
+    baseline_rows: list[dict] = field(default_factory=list)
+    runs: int = 0
+    failed: list[str] = field(default_factory=list)
+    missing_slopes: int = 0
+    thesis_inconsistent: list[dict] = field(default_factory=list)
+
+    @property
+    def sign_fraction(self) -> float:
+        return self.sign_agree / self.sign_cells if self.sign_cells else math.nan
+
+    def to_json(self) -> dict:
+        return {"sign_cells": self.sign_cells, "sign_agree": self.sign_agree,
+                "sign_fraction": self.sign_fraction, "sign_target": SIGN_TARGET,
+                "sign_by_table": {str(k): v for k, v in self.sign_by_table.items()},
+                "sign_by_section": self.sign_by_section,
+                "baseline_cells": self.baseline_cells, "baseline_within": self.baseline_within,
+                "baseline_tolerance": BASELINE_TOLERANCE, "baselines": self.baseline_rows,
+                "runs": self.runs, "failed": self.failed,
+                "missing_slopes": self.missing_slopes,
+                "thesis_inconsistent": self.thesis_inconsistent}
+
+
+# ---- slopes and correlation ------------------------------------------------------------
+def design_metric_slopes() -> dict[tuple[str, str], float]:
+    """Slopes of the design metrics T/W and W/S under each design mode (same for both)."""
+    d = [lv / 100.0 for lv in LEVELS_DESIGN_PCT]
+    tw = {"tw_w_fixed": [1 + x for x in d], "tw_thrust_fixed": [1 + x for x in d],
+          "ws_w_fixed": [1.0] * 5, "ws_s_fixed": [1 / (1 + x) for x in d]}
+    ws = {"tw_w_fixed": [1.0] * 5, "tw_thrust_fixed": [1 / (1 + x) for x in d],
+          "ws_w_fixed": [1 + x for x in d], "ws_s_fixed": [1 + x for x in d]}
+    out = {}
+    for m in DESIGN_MODES:
+        out[("tw", m)] = fit_series(LEVELS_DESIGN_PCT, tw[m]).slope
+        out[("ws", m)] = fit_series(LEVELS_DESIGN_PCT, ws[m]).slope
+    return out
+
+
+def _corr_key(key: str) -> str:
+    return key.removesuffix("_inst").removesuffix("_sust")
+
+
+def correlation_inputs(slopes: dict[SlopeKey, float], trajectory: int | None):
+    """(metric slopes, trajectory slopes) keyed as :func:`figure_bars` wants them."""
+    ms: dict[tuple[str, str], float] = {}
+    ts: dict[tuple[str, str], float] = {}
+    if trajectory is not None:
+        n = SLOPE_TABLE_OF_TRAJECTORY[trajectory]
+        for b in thesis_table(n).blocks:
+            for r in b.rows:
+                for c in b.columns:
+                    a = slopes.get((n, r.key, c))
+                    if a is None:
+                        continue
+                    (ts if b.section == "trajectory" else ms)[(_corr_key(r.key), c)] = a
+        ms.update(design_metric_slopes())
+    else:
+        for b in thesis_table(6).blocks:
+            for r in b.rows:
+                for c in b.columns:
+                    a = slopes.get((6, r.key, c))
+                    if a is not None:
+                        (ts if b.section == "trajectory" else ms)[(r.key, c)] = a
+    return ms, ts
+
+
+@functools.lru_cache(maxsize=1)
+def thesis_slopes() -> dict[SlopeKey, float]:
+    """Every printed slope of Tables 3-6 (do not modify the returned dict)."""
+    out = {}
+    for n in SLOPE_TABLES:
+        for b in TABLES[n].blocks:
+            for r in b.rows:
+                for c, v in zip(b.columns, r.values, strict=True):
+                    if v is not None:
+                        out[(n, r.key, c)] = v
+    return out
+
+
+def figure_pairs(ours: dict[SlopeKey, Fit]) -> list[tuple[Figure, list[Bar], list[Bar]]]:
+    th = thesis_slopes()
+    mine = {k: f.slope for k, f in ours.items()}
+    out = []
+    for fig in figures():
+        o = figure_bars(fig, *correlation_inputs(mine, fig.trajectory))
+        t = figure_bars(fig, *correlation_inputs(th, fig.trajectory))
+        out.append((fig, o, t))
+    return out
+
+
+# ---- the comparison -----------------------------------------------------------------------
+def compare_signs(ours: dict[SlopeKey, Fit], s: Summary) -> None:
+    th = thesis_slopes()
+    for (n, key, c), v in th.items():
+        f = ours.get((n, key, c))
+        section = next(b.section for b in TABLES[n].blocks if any(r.key == key for r in b.rows))
+        if f is None:
+            s.missing_slopes += 1
+            continue
+        a = signs_agree(f.slope, v)
+        if a is None:
+            continue
+        s.sign_cells += 1
+        s.sign_agree += int(a)
+        tot, ok = s.sign_by_table.get(n, (0, 0))
+        s.sign_by_table[n] = (tot + 1, ok + int(a))
+        tot, ok = s.sign_by_section.get(section, (0, 0))
+        s.sign_by_section[section] = (tot + 1, ok + int(a))
+
+
+def compare_baselines(res: ResultSet, s: Summary) -> None:
+    for n, variation in BASELINES:
+        t = thesis_table(n)
+        block, _ = t.row("time", variation)
+        for r in block.rows:
+            th = r.values[block.levels_pct.index(0.0)]
+            ours = res.value(n, r.key, variation, 0.0)
+            d = diff_pct(ours, th)
+            ok = d is not None and abs(d) <= 100 * BASELINE_TOLERANCE
+            s.baseline_cells += 1
+            s.baseline_within += int(ok)
+            s.baseline_rows.append({"table": n, "variation": variation, "output": r.key,
+                                    "label": r.label, "thesis": th, "ours": ours,
+                                    "diff_pct": d, "within": ok})
+
+
+def thesis_consistency() -> list[dict]:
+    """Slopes of Tables 3-6 that do not recompute from the thesis's own Appendix B (2 %)."""
+    rec = slope_tables(thesis_series)
+    out = []
+    for (n, key, c), f in rec.items():
+        v = thesis_slope_value(n, key, c)
+        if v is None:
+            continue
+        if abs(f.slope - v) > max(0.006, 0.02 * abs(v)):
+            out.append({"table": n, "key": key, "column": c, "printed": v,
+                        "recomputed": round(f.slope, 4)})
+    return out
+
+
+def thesis_slope_value(n: int, key: str, c: str) -> float | None:
+    return thesis_slopes().get((n, key, c))
+
+
+# ---- writing ----------------------------------------------------------------------------
+def _fmt(v, spec=".1f") -> str:
+    return "—" if v is None or (isinstance(v, float) and not math.isfinite(v)) else format(v, spec)
+
+
+def write_correlation(pairs, out: Path, charts: bool = True) -> list[Path]:
+    out.mkdir(parents=True, exist_ok=True)
+    rows = []
+    pngs = []
+    for fig, o, t in pairs:
+        tb = {(b.metric, b.column): b for b in t}
+        for b in o:
+            tt = tb.get((b.metric, b.column))
+            rows.append([fig.number, fig.title, b.column, b.metric, b.label, b.a_metric,
+                         b.a_traj, b.required_pct, tt.a_metric if tt else "",
+                         tt.a_traj if tt else "", tt.required_pct if tt else ""])
+        if charts:
+            from agility_metrics.study.charts import draw_figure
+
+            pngs.append(draw_figure(fig, o, t, out / "charts" / f"figure_{fig.number:02d}.png"))
+    with (out / "correlation.csv").open("w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(["figure", "title", "column", "metric", "label", "a_metric", "a_traj",
+                    "required_pct", "thesis_a_metric", "thesis_a_traj", "thesis_required_pct"])
+        for r in rows:
+            w.writerow(["" if isinstance(x, float) and not math.isfinite(x) else x for x in r])
+    md = ["# Correlation (eq. 14): required % change in each applicable metric", "",
+          "required %Δmetric = (a_metric / a_traj) x desired %Δtraj. 'undefined' where a "
+          "slope is missing or the trajectory slope is 0.", ""]
+    for fig, o, t in pairs:
+        tb = {(b.metric, b.column): b for b in t}
+        md += [f"## Figure {fig.number}. {fig.title}", "",
+               "| Metric | Column | a_metric | a_traj | required % (ours) | required % (thesis) |",
+               "|---|---|---|---|---|---|"]
+        for b in o:
+            tt = tb.get((b.metric, b.column))
+            md.append(f"| {b.label} | {b.column} | {_fmt(b.a_metric, '.3f')} | "
+                      f"{_fmt(b.a_traj, '.3f')} | {_fmt(b.required_pct)} | "
+                      f"{_fmt(tt.required_pct if tt else None)} |")
+        if charts:
+            md += ["", f"![Figure {fig.number}](charts/figure_{fig.number:02d}.png)"]
+        md.append("")
+    (out / "correlation.md").write_text("\n".join(md))
+    return pngs
+
+
+def build_report(res: ResultSet, out: str | Path, charts: bool = True) -> Summary:
+    """Write tables/, correlation.{md,csv}, charts/, report.md and summary.json under ``out``."""
+    out = Path(out)
+    tdir = out / "tables"
+    ours = slope_tables(res.series)
+    recomputed = slope_tables(thesis_series)
+    for n, t in sorted(TABLES.items()):
+        if n in SLOPE_TABLES:
+            write_slope_table(t, ours, recomputed, tdir)
+        else:
+            write_value_table(res, t, tdir)
+            write_ours_layout(res, t, tdir)
+    s = Summary(runs=len(res.records), failed=[f"{r.spec.run_id}: {r.reason}"
+                                               for r in res.failed()])
+    compare_signs(ours, s)
+    compare_baselines(res, s)
+    s.thesis_inconsistent = thesis_consistency()
+    write_correlation(figure_pairs(ours), out, charts)
+    (out / "summary.json").write_text(json.dumps(s.to_json(), indent=1, default=str))
+    (out / "report.md").write_text(report_markdown(res, s))
+    return s
+
+
+def report_markdown(res: ResultSet, s: Summary) -> str:
+    ok_sign = s.sign_cells and s.sign_fraction >= SIGN_TARGET
+    lines = ["# Study report: the thesis's Tables 2-33 reproduced", "",
+             f"Runs: {s.runs} ({len(s.failed)} failed). Tables: `tables/table_NN.md` "
+             "(ours, thesis, difference) and `.csv`; correlation: `correlation.md`, "
+             "`charts/`.", "",
+             "## Targets", "",
+             f"- Slope signs (Tables 3-6): **{s.sign_agree}/{s.sign_cells} agree = "
+             f"{100 * s.sign_fraction:.0f} %** (target >= {100 * SIGN_TARGET:.0f} %: "
+             f"{'met' if ok_sign else 'NOT met'}). Slopes we could not compute: "
+             f"{s.missing_slopes}.",
+             f"- Baseline trajectory outputs within {100 * BASELINE_TOLERANCE:.0f} %: "
+             f"**{s.baseline_within}/{s.baseline_cells}**.", "",
+             "| Table | Slopes compared | Signs agree |", "|---|---|---|"]
+    for n, (tot, ok) in sorted(s.sign_by_table.items()):
+        lines.append(f"| {n} | {tot} | {ok} ({100 * ok / tot:.0f} %) |")
+    for sec, (tot, ok) in sorted(s.sign_by_section.items()):
+        lines.append(f"| {sec} rows | {tot} | {ok} ({100 * ok / tot:.0f} %) |")
+    lines += ["", "## Baseline trajectory outputs", "",
+              "| Table | Study | Output | Thesis | Ours | Δ % | within 10 % |",
+              "|---|---|---|---|---|---|---|"]
+    for b in s.baseline_rows:
+        lines.append(f"| {b['table']} | {b['variation']} | {b['label']} | {b['thesis']} | "
+                     f"{_fmt(b['ours'], '.4g')} | {_fmt(b['diff_pct'])} | "
+                     f"{'yes' if b['within'] else '**no**'} |")
+    lines += ["", "## Trajectory settings (what was flown for each table)", ""]
+    for st in ALL_SETTINGS.values():
+        lines.append(f"- `{st.name}`: {st.doc}; parameters {st.params}")
+    lines += ["", "Trajectories: " + "; ".join(
+        f"#{t.number} {t.name} = `{t.maneuver}` at M {t.mach}, {t.altitude_ft:,.0f} ft"
+        for t in TRAJECTORIES.values()), ""]
+    lines += ["## The thesis's own consistency", "",
+              "Tables 3-6 recomputed from the thesis's Appendix B with the same fit: "
+              f"{len(s.thesis_inconsistent)} printed slopes differ by more than 2 %:", ""]
+    for d in s.thesis_inconsistent:
+        lines.append(f"- Table {d['table']}, {d['key']} / {d['column']}: printed "
+                     f"{d['printed']}, recomputed {d['recomputed']}")
+    if s.failed:
+        lines += ["", "## Failed runs", "", *[f"- {f}" for f in s.failed]]
+    lines += ["", "## Columns of Table 6", "",
+              ", ".join(f"`{k}` = trajectory {v[0]} {v[1]}" for k, v in CONTROL_COLUMNS.items()),
+              ""]
+    return "\n".join(lines)

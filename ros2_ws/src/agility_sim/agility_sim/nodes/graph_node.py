@@ -1,0 +1,201 @@
+"""The common base of the graph's nodes: topics from the registry, the discovery handshake,
+and the Jazzy rclpy main-loop idiom with an orderly shutdown on SIGINT/SIGTERM.
+
+Discovery handshake: a node is *ready* when each of its publishers has matched the number of
+subscribers given in ``expected_subscribers`` (entries "TOPIC=COUNT") and each subscription
+the number of publishers in ``expected_publishers``. It then publishes
+``{"node", "pid", "ready": true}`` on the latched ``/agility/ready``. The launcher starts
+maneuver *i* by publishing *i* on the latched ``/agility/go`` once every node is ready;
+sources (flight_dynamics, player) with ``wait_for_go`` wait for it.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import signal
+import time
+from collections.abc import Callable
+
+import rclpy
+from rclpy.clock import Clock, ClockType
+from rclpy.executors import SingleThreadedExecutor
+from rclpy.node import Node
+from rclpy.parameter import Parameter
+from rclpy.signals import SignalHandlerOptions
+from std_msgs.msg import String, UInt32
+
+from agility_sim.nodes.qos import GO, READY, Topic, message_class
+
+READY_POLL_S = 0.01
+
+
+def parse_counts(items: list[str]) -> dict[str, int]:
+    """{"TOPIC": COUNT} from ["TOPIC=COUNT", ...] (empty entries ignored)."""
+    out: dict[str, int] = {}
+    for item in items:
+        if item.strip():
+            name, _, count = item.rpartition("=")
+            out[name.strip()] = int(count)
+    return out
+
+
+class GraphNode(Node):
+    """A node of the agility graph (see the module docstring for the handshake)."""
+
+    def __init__(self, name: str, default_subscribers: dict[str, int] | None = None,
+                 default_publishers: dict[str, int] | None = None,
+                 batch_period_s: float = 0.0, **kwargs) -> None:
+        super().__init__(name, **kwargs)
+        ds = [f"{k}={v}" for k, v in (default_subscribers or {}).items()] or [""]
+        dp = [f"{k}={v}" for k, v in (default_publishers or {}).items()] or [""]
+        self.expected_subscribers = parse_counts(self.param("expected_subscribers", ds))
+        self.expected_publishers = parse_counts(self.param("expected_publishers", dp))
+        self.wait_for_go = bool(self.param("wait_for_go", False))
+        self.batch_period_s = float(self.param("batch_period_s", batch_period_s))
+        self.stop_requested = False
+        self.ready = False
+        self.go_index = -1  #: highest maneuver index the launcher has released
+        self.steady = Clock(clock_type=ClockType.STEADY_TIME)
+        self._publishers_by_topic: dict[str, object] = {}
+        self._subscriptions_by_topic: dict[str, object] = {}
+        self._ready_pub = self.create_publisher(String, READY.name, READY.qos)
+        self._go_sub = self.create_subscription(UInt32, GO.name, self._on_go, GO.qos)
+        self._ready_timer = self.create_timer(READY_POLL_S, self._check_ready, clock=self.steady)
+
+    # -- parameters and endpoints --------------------------------------------------------
+    def param(self, name: str, default):
+        """Declare a parameter with its default and return its value."""
+        return self.declare_parameter(name, default).value
+
+    def pub(self, topic: Topic):
+        p = self.create_publisher(message_class(topic.type), topic.name, topic.qos)
+        self._publishers_by_topic[topic.name] = p
+        return p
+
+    def sub(self, topic: Topic, callback: Callable, raw: bool = False):
+        s = self.create_subscription(message_class(topic.type), topic.name, callback,
+                                     topic.qos, raw=raw)
+        self._subscriptions_by_topic[topic.name] = s
+        return s
+
+    # -- handshake ---------------------------------------------------------------------------
+    def matched(self) -> bool:
+        """Every publisher and subscription has matched its expected peers."""
+        for name, n in self.expected_subscribers.items():
+            p = self._publishers_by_topic.get(name)
+            if p is not None and p.get_subscription_count() < n:
+                return False
+        for name, n in self.expected_publishers.items():
+            s = self._subscriptions_by_topic.get(name)
+            if s is not None and s.get_publisher_count() < n:
+                return False
+        return True
+
+    def _check_ready(self) -> None:
+        if self.ready or not self.matched():
+            return
+        self.ready = True
+        self._ready_timer.cancel()
+        self._ready_pub.publish(String(data=json.dumps(
+            {"node": self.get_name(), "pid": os.getpid(), "ready": True})))
+        self.on_ready()
+
+    def _on_go(self, msg: UInt32) -> None:
+        if int(msg.data) > self.go_index:
+            self.go_index = int(msg.data)
+            self.on_go(self.go_index)
+
+    def released(self, maneuver_index: int) -> bool:
+        """May maneuver ``maneuver_index`` start (handshake done, or no launcher)?"""
+        return self.ready and (not self.wait_for_go or self.go_index >= maneuver_index)
+
+    def on_ready(self) -> None:
+        """Called once when the node becomes ready."""
+
+    def on_go(self, maneuver_index: int) -> None:
+        """Called when the launcher releases maneuver ``maneuver_index``."""
+
+    # -- main loop -----------------------------------------------------------------------
+    def spin_step(self, executor: SingleThreadedExecutor) -> None:
+        """One turn of the main loop (nodes with their own schedule override it).
+
+        With ``batch_period_s`` > 0 (consumers off the critical path: recorder, metric
+        nodes) the node serves what is waiting, then sleeps that long, so that messages
+        pile up and are taken many per callback (see take_pending) instead of one per
+        executor round."""
+        executor.spin_once(timeout_sec=0.1)
+        if self.batch_period_s > 0:
+            for _ in range(8):
+                executor.spin_once(timeout_sec=0.0)
+            time.sleep(self.batch_period_s)
+
+    def enable_sim_time(self) -> None:
+        """Put the node's clock on sim time (/clock). Call it after creating the data
+        subscriptions: the executor serves subscriptions in creation order, so the data
+        then goes before the clock when both are waiting."""
+        self.set_parameters([Parameter("use_sim_time", Parameter.Type.BOOL, True)])
+
+    def on_crash(self) -> None:
+        """Called when the node fails with an exception (the recorder closes its bag)."""
+
+    def flush(self, timeout_s: float = 2.0) -> None:
+        """Wait until every reliable subscriber has acknowledged what was published."""
+        from rclpy.duration import Duration
+
+        for p in self._publishers_by_topic.values():
+            try:
+                p.wait_for_all_acked(Duration(nanoseconds=int(timeout_s * 1e9)))
+            except Exception:  # noqa: BLE001 - best effort at shutdown
+                pass
+
+    def on_shutdown(self, executor: SingleThreadedExecutor) -> None:
+        """Called after a stop request, before the node is destroyed (default: flush)."""
+        self.flush()
+
+
+
+
+def run_node(factory: Callable[[], GraphNode], args: list[str] | None = None) -> int:
+    """rclpy.init, spin in try, and in finally destroy_node and try_shutdown.
+
+    SIGINT and SIGTERM request an orderly stop: the loop ends, the node flushes (the recorder
+    drains and closes its bag), then it is destroyed.
+    """
+    rclpy.init(args=args, signal_handler_options=SignalHandlerOptions.NO)
+    node: GraphNode | None = None
+    code = 0
+
+    def request_stop(signum, _frame) -> None:
+        if node is not None:
+            node.stop_requested = True
+
+    signal.signal(signal.SIGINT, request_stop)
+    signal.signal(signal.SIGTERM, request_stop)
+    executor = SingleThreadedExecutor()
+    try:
+        node = factory()
+        executor.add_node(node)
+        while rclpy.ok() and not node.stop_requested:
+            node.spin_step(executor)
+        node.on_shutdown(executor)
+    except KeyboardInterrupt:
+        pass
+    except Exception as exc:  # a crash: one line to the log, non-zero exit for the launcher
+        import traceback
+
+        traceback.print_exc()
+        print(f"agility: node crashed: {exc}", flush=True)
+        code = 1
+        if node is not None:
+            try:
+                node.on_crash()
+            except Exception:  # noqa: BLE001 - already failing
+                pass
+    finally:
+        if node is not None:
+            executor.remove_node(node)
+            node.destroy_node()
+        executor.shutdown()
+        rclpy.try_shutdown()
+    return code

@@ -1,0 +1,195 @@
+"""Pilot-input limits: roll rate, g onset, the available load factor, spool and speed brake.
+
+The F-99A's limits (aircraft file, Fox 1991 baselines): roll rate 80 deg/s, g onset
+10 g/s, n_max 10 g (n_min -3 g), C_Lmax 1.6 below M 0.8, spool idle <-> max A/B 4 s,
+speed-brake travel 1 s. Expected times are worked out here from those numbers.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+from agility_sim.aircraft import load_aircraft
+from agility_sim.maneuvers import build_maneuver, fly
+from agility_sim.sim import Simulation
+from agility_sim.state import (
+    FLAG_G_LIMITED,
+    FLAG_G_ONSET_LIMITED,
+    FLAG_LIFT_LIMITED,
+    FLAG_ROLL_RATE_LIMITED,
+    NORMAL_G_ONSET,
+    POWER_RATE,
+    ROLL_RATE,
+    Design,
+    make_commands,
+)
+
+DEG = math.pi / 180.0
+ALT_M = 3048.0
+DT = 0.01
+
+
+@pytest.fixture(scope="module")
+def f99a():
+    return load_aircraft("f99a")
+
+
+def _fly(sim, state, cmd, steps):
+    states = [state]
+    for _ in range(steps):
+        state = sim.step(state, cmd)
+        states.append(state)
+    return states
+
+
+def _series(states, field):
+    return np.array([np.asarray(getattr(s, field), dtype=float) for s in states])
+
+
+def test_roll_rate_limit_bank_command(f99a):
+    """A 90 deg bank command from wings level: 80 deg/s, so 90/80 = 1.125 s."""
+    sim = Simulation(f99a)
+    state = sim.initial_state(ALT_M, 0.6)
+    states = _fly(sim, state, make_commands(roll_value=90 * DEG, normal_value=1.0), 130)
+    bank = _series(states, "bank_angle_rad")
+    t = _series(states, "time_s")
+    assert np.max(np.abs(np.diff(bank))) <= 80 * DEG * DT * (1 + 1e-12)
+    # 1.12 s into the roll: 89.6 deg; the step that would pass 90 deg stops at 90 deg
+    k = int(np.argmax(bank >= 90 * DEG - 1e-12))
+    assert t[k] == pytest.approx(1.13, abs=1e-9)
+    assert bank[k - 1] == pytest.approx(80 * DEG * 1.12, rel=1e-12)
+    assert bank[k] == pytest.approx(90 * DEG, rel=1e-12)
+    assert np.all(bank[k:] == bank[k])
+    assert t[k - 1] < 90.0 / 80.0 <= t[k]
+    p = _series(states, "roll_rate_rad_s")
+    np.testing.assert_allclose(p[1:k], 80 * DEG, rtol=1e-9)
+    flags = _series(states, "flags").astype(int)
+    assert np.all(flags[1:k] & FLAG_ROLL_RATE_LIMITED)
+    assert not np.any(flags[k + 1:] & FLAG_ROLL_RATE_LIMITED)
+
+
+def test_roll_rate_command_and_scale(f99a):
+    sim = Simulation(f99a)
+    state = sim.initial_state(ALT_M, 0.6)
+    fast = _fly(sim, state, make_commands(roll_mode=ROLL_RATE, roll_value=200 * DEG), 50)
+    assert _series(fast, "bank_angle_rad")[-1] == pytest.approx(0.5 * 80 * DEG, rel=1e-9)
+    assert int(fast[-1].flags) & FLAG_ROLL_RATE_LIMITED
+    slow = _fly(sim, state, make_commands(roll_mode=ROLL_RATE, roll_value=30 * DEG), 50)
+    assert _series(slow, "bank_angle_rad")[-1] == pytest.approx(0.5 * 30 * DEG, rel=1e-9)
+    assert not int(slow[-1].flags) & FLAG_ROLL_RATE_LIMITED
+    half = Simulation(f99a, Design(roll_rate_scale=0.5))
+    states = _fly(half, state, make_commands(roll_value=90 * DEG), 230)
+    bank = _series(states, "bank_angle_rad")
+    assert np.max(np.diff(bank)) <= 40 * DEG * DT * (1 + 1e-12)
+    assert _series(states, "time_s")[int(np.argmax(bank >= 90 * DEG - 1e-12))] == pytest.approx(
+        2.25, abs=1e-9)
+
+
+def test_g_onset_limit(f99a):
+    """1 g -> 9 g at 10 g/s takes 0.8 s; back to -2 g takes 1.1 s."""
+    sim = Simulation(f99a)
+    state = sim.initial_state(ALT_M, 0.8)
+    up = _fly(sim, state, make_commands(normal_value=9.0), 100)
+    n = _series(up, "load_factor")
+    assert np.max(np.abs(np.diff(n))) <= 10.0 * DT * (1 + 1e-12)
+    np.testing.assert_allclose(n[:81], 1.0 + 10.0 * DT * np.arange(81), rtol=1e-12)
+    assert np.all(n[80:] == 9.0)
+    assert int(up[40].flags) & FLAG_G_ONSET_LIMITED and not int(up[-1].flags) & FLAG_G_ONSET_LIMITED
+    down = _fly(sim, up[-1], make_commands(normal_value=-2.0), 120)
+    n = _series(down, "load_factor")
+    assert np.max(np.abs(np.diff(n))) <= 10.0 * DT * (1 + 1e-12)
+    k = int(np.argmax(n <= -2.0))
+    assert k == 110 and n[k] == -2.0
+    # a g-onset command at 5 g/s, and one at 20 g/s limited to 10 g/s
+    ramp = _fly(sim, state, make_commands(normal_mode=NORMAL_G_ONSET, normal_value=5.0), 50)
+    assert float(ramp[-1].load_factor) == pytest.approx(1.0 + 5.0 * 0.5, rel=1e-12)
+    ramp = _fly(sim, state, make_commands(normal_mode=NORMAL_G_ONSET, normal_value=20.0), 50)
+    assert float(ramp[-1].load_factor) == pytest.approx(1.0 + 10.0 * 0.5, rel=1e-12)
+    slow = Simulation(f99a, Design(g_onset_scale=0.5))
+    n = _series(_fly(slow, state, make_commands(normal_value=9.0), 100), "load_factor")
+    assert n[100] == pytest.approx(1.0 + 5.0 * 1.0, rel=1e-12)
+
+
+def test_load_factor_limits_structural_and_lift(f99a):
+    sim = Simulation(f99a)
+    fast = sim.initial_state(ALT_M, 0.8)  # above the corner: n_max binds
+    n = _series(_fly(sim, fast, make_commands(normal_value=20.0), 120), "load_factor")
+    assert np.max(n) == 10.0
+    assert int(sim.step(fast._replace(load_factor=np.asarray(10.0)),
+                        make_commands(normal_value=20.0)).flags) & FLAG_G_LIMITED
+    n = _series(_fly(sim, fast, make_commands(normal_value=-20.0), 120), "load_factor")
+    assert np.min(n) == -3.0
+    slow = sim.initial_state(ALT_M, 0.4)  # below the corner: C_Lmax q S / W binds
+    states = _fly(sim, slow, make_commands(normal_value=20.0), 60)
+    out = [sim.outputs(s) for s in states]
+    q = np.array([float(o.dynamic_pressure_pa) for o in out])
+    lift_limit = 1.6 * q * f99a.wing_area_m2 / f99a.weight_n
+    n = _series(states, "load_factor")
+    assert np.all(n <= lift_limit * (1 + 1e-12))
+    assert n[-1] == pytest.approx(lift_limit[-1], rel=1e-12) and n[-1] < 4.0
+    assert int(states[-1].flags) & FLAG_LIFT_LIMITED
+    cl = np.array([float(o.lift_n) for o in out]) / (q * f99a.wing_area_m2)
+    assert np.max(cl) <= 1.6 * (1 + 1e-12)
+
+
+MANEUVER_MACHS = np.array([0.3, 0.5, 0.7, 0.9])
+
+
+@pytest.mark.parametrize("name", ["combat_cycle", "vertical_loop", "scissors", "loaded_roll",
+                                  "pitch_capture", "max_accel", "level_turn"])
+def test_load_factor_never_exceeds_available(f99a, name):
+    """Along every recorded step, min-limit <= N_z <= min(n_max, C_Lmax q S / W), and
+    C_L <= C_Lmax(M): also while the speed bleeds at the lift limit."""
+    run = fly(build_maneuver(name, {"max_time_s": 20.0}), f99a, mach=MANEUVER_MACHS,
+              altitude_ft=np.full(4, 10000.0))
+    for i in range(MANEUVER_MACHS.size):
+        h = run.single(i)
+        n, q, mach = h["load_factor"], h["dynamic_pressure_pa"], h["mach"]
+        cl_max = f99a.aero(mach)[0][1]
+        lift_limit = cl_max * q * f99a.wing_area_m2 / h["weight_n"]
+        available = np.minimum(f99a.load_factor_max, lift_limit)
+        np.testing.assert_allclose(h["load_factor_available"], available, rtol=1e-12)
+        assert np.all(n <= available * (1 + 1e-12))
+        assert np.all(n >= np.maximum(f99a.load_factor_min, -lift_limit) * (1 + 1e-12))
+        assert np.all(h["lift_n"] / (q * f99a.wing_area_m2) <= cl_max * (1 + 1e-12))
+        if name in ("combat_cycle", "vertical_loop", "scissors"):
+            assert np.any(n >= available * (1 - 1e-12))  # the limit was flown
+
+
+def test_spool_time(f99a):
+    """Idle -> max A/B in the spool time (4 s), linearly; MIL (0.5) at 2 s."""
+    sim = Simulation(f99a)
+    state = sim.initial_state(ALT_M, 0.5, throttle=0.0)
+    states = _fly(sim, state, make_commands(power_value=1.0), 420)
+    thr = _series(states, "throttle")
+    np.testing.assert_allclose(thr[:401], np.arange(401) / 400.0, rtol=1e-12, atol=1e-12)
+    assert np.all(thr[400:] == 1.0) and thr[399] < 1.0
+    out = sim.outputs(states[200])
+    mil = f99a.thrust_n(float(out.altitude_m), float(out.mach))[0][1]
+    assert float(out.thrust_n) == pytest.approx(float(mil), rel=1e-9)
+    back = _series(_fly(sim, states[-1], make_commands(power_value=0.0), 410), "throttle")
+    assert back[400] == 0.0 and back[399] > 0.0
+    quick = Simulation(f99a, Design(spool_time_scale=0.5))
+    thr = _series(_fly(quick, state, make_commands(power_value=1.0), 210), "throttle")
+    assert thr[200] == 1.0 and thr[199] < 1.0
+    # a power-rate command: 0.1 per second
+    rate = _fly(sim, state, make_commands(power_mode=POWER_RATE, power_value=0.1), 100)
+    assert float(rate[-1].throttle) == pytest.approx(0.1, rel=1e-12)
+
+
+def test_speedbrake_travel(f99a):
+    """Stowed -> full in the travel time (1 s); full brake adds q S dC_D,SB (0.06) of drag."""
+    sim = Simulation(f99a)
+    state = sim.initial_state(ALT_M, 0.5)
+    states = _fly(sim, state, make_commands(speedbrake=1.0), 110)
+    sb = _series(states, "speedbrake")
+    np.testing.assert_allclose(sb[:101], np.arange(101) / 100.0, rtol=1e-12, atol=1e-12)
+    assert np.all(sb[100:] == 1.0) and sb[99] < 1.0
+    o_in = sim.outputs(state)
+    o_out = sim.outputs(state._replace(speedbrake=np.asarray(1.0)))
+    assert float(o_out.drag_n - o_in.drag_n) == pytest.approx(
+        float(o_in.dynamic_pressure_pa) * f99a.wing_area_m2 * 0.06, rel=1e-12)
+    back = _series(_fly(sim, states[-1], make_commands(speedbrake=0.0), 105), "speedbrake")
+    assert back[100] == 0.0 and back[99] > 0.0
