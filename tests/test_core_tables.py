@@ -101,3 +101,20 @@ def test_tables_need_two_points():
         Table1D([0.0], [1.0])
     with pytest.raises(ValueError):
         Table2D([0.0], [0.0, 1.0], [[1.0, 2.0]])
+
+
+def test_single_quantity_tables_scalar_and_array():
+    """A table of one quantity returns x's shape: () for a scalar (the F-99A's roll-capture
+    and roll-rate tables are of this kind)."""
+    one = Table1D([0.0, 1.0, 3.0], [0.0, 2.0, 3.0])
+    y, c = one(0.5)
+    assert np.shape(y) == () and float(y) == pytest.approx(1.0, rel=1e-15) and not c
+    y, c = one(np.array([0.5, 2.0, 4.0]))
+    np.testing.assert_allclose(y, [1.0, 2.5, 3.0], rtol=1e-15)
+    np.testing.assert_array_equal(c, [False, False, True])
+    flat = Table2D([0.0, 1.0], [0.0, 1.0], [[0.0, 1.0], [2.0, 3.0]])
+    z, c = flat(0.5, 0.5)
+    assert np.shape(z) == () and float(z) == pytest.approx(1.5, rel=1e-15) and not c
+    z, _ = flat(np.array([[0.5], [1.0]]), np.array([0.25, 0.75]))
+    assert z.shape == (2, 2)
+    np.testing.assert_allclose(z, [[1.25, 1.75], [2.25, 2.75]], rtol=1e-15)

@@ -309,7 +309,7 @@ def _aa_entry(name: str, tr, h, extra_reason: str = "") -> MetricResult:
     if tr is None:
         return invalid(name, "m/s^2", "no power transition in this direction")
     reason = tr.reason or extra_reason
-    w = _window(h, tr.start_s, tr.end_s)
+    w = _window(h, tr.start_s, tr.start_s + tr.transition_time_s)
     return result(name, tr.axial_agility_mps2, "m/s^2", reason, not reason, **w)
 
 
@@ -321,7 +321,7 @@ def _power_transition(h, events, ctx: MetricContext, out) -> None:
     _put(out, _aa_entry("axial_agility_mps2", loss, h))
     _put(out, _aa_entry("axial_agility_onset_mps2", onset, h))
     if loss is not None:
-        w = _window(h, loss.start_s, loss.end_s)
+        w = _window(h, loss.start_s, loss.start_s + loss.transition_time_s)
         _put(out, result("transition_time_s", loss.transition_time_s, "s", loss.reason,
                          not loss.reason, **w))
         _put(out, result("delta_ps_mps", -loss.delta_ps_mps, "m/s", loss.reason,

@@ -218,9 +218,10 @@ def axial_agility_point(ac: Aircraft, altitude_m, mach, load_factor=1.0,
         transition_time_s = eidetics.transition_time(
             ps_transition_time_s(ac) * np.asarray(spool_time_scale), ac.speedbrake_time_s)
     dt = np.asarray(transition_time_s, dtype=float)
-    ps_max, ps_min = hi.specific_excess_power_mps, lo.specific_excess_power_mps
+    ps_max, ps_min, dt = np.broadcast_arrays(hi.specific_excess_power_mps,
+                                             lo.specific_excess_power_mps, dt)
     return AxialAgility(eidetics.axial_agility(ps_max, ps_min, dt), ps_max - ps_min, ps_max,
-                        ps_min, np.broadcast_to(dt, np.shape(ps_max)))
+                        ps_min, dt)
 
 
 # ---- everything at a point --------------------------------------------------------------

@@ -69,11 +69,12 @@ class _Reader:
         self.data = data
         self.source = source
 
-    def _get(self, path: str) -> object:
+    def _get(self, path: str, expected: str = "") -> object:
         node: object = self.data
         for key in path.split("."):
             if not isinstance(node, dict) or key not in node:
-                raise AircraftFileError(self.source, path, "missing")
+                raise AircraftFileError(self.source, path,
+                                        f"missing; expected {expected}" if expected else "missing")
             node = node[key]
         return node
 
@@ -96,16 +97,17 @@ class _Reader:
 
     def quantity(self, path: str, lo: float, hi: float) -> float:
         """A scalar ``{value: x, units: u}`` converted to SI; range checked in file units."""
-        node = self._get(path)
+        node = self._get(path, f"a mapping {{value: number in [{lo}, {hi}], units: ...}}")
         if not isinstance(node, dict):
-            raise self._fail(path, "expected a mapping with 'value' and 'units'")
+            raise self._fail(path, f"expected a mapping {{value: number in [{lo}, {hi}], "
+                                   "units: ...}")
         if "value" not in node:
-            raise self._fail(path + ".value", "missing")
+            raise self._fail(path + ".value", f"missing; expected a number in [{lo}, {hi}]")
         return self._number(node["value"], path + ".value", lo, hi) * self._units(node, path)
 
     def scalar(self, path: str, lo: float, hi: float) -> float:
         """A plain dimensionless number."""
-        return self._number(self._get(path), path, lo, hi)
+        return self._number(self._get(path, f"a number in [{lo}, {hi}]"), path, lo, hi)
 
     def array(self, node: object, path: str, lo: float, hi: float, ndim: int) -> np.ndarray:
         try:
@@ -115,14 +117,14 @@ class _Reader:
         if arr.ndim != ndim or arr.size == 0:
             raise self._fail(path, f"expected a non-empty {ndim}-D list of numbers")
         if np.any(np.isnan(arr)):
-            raise self._fail(path, "contains NaN")
+            raise self._fail(path, f"contains NaN; allowed: numbers in [{lo}, {hi}]")
         if np.any(arr < lo) or np.any(arr > hi):
             bad = arr[(arr < lo) | (arr > hi)].flat[0]
             raise self._fail(path, f"value {bad} is outside the allowed range [{lo}, {hi}]")
         return arr
 
     def axis(self, path: str, lo: float, hi: float) -> np.ndarray:
-        node = self._get(path)
+        node = self._get(path, f"a strictly increasing list of numbers in [{lo}, {hi}]")
         if isinstance(node, dict):
             values = node.get("values")
             scale = self._units(node, path)
@@ -132,11 +134,12 @@ class _Reader:
         if arr.size < 2:
             raise self._fail(path, "axis needs at least two points")
         if np.any(np.diff(arr) <= 0):
-            raise self._fail(path, "axis must be strictly increasing")
+            raise self._fail(path, f"axis must be strictly increasing (values in [{lo}, {hi}])")
         return arr * scale
 
     def table(self, path: str, shape: tuple[int, ...], lo: float, hi: float) -> np.ndarray:
-        node = self._get(path)
+        node = self._get(path, f"a mapping {{units: ..., values: {len(shape)}-D list of numbers "
+                               f"in [{lo}, {hi}]}}")
         if not isinstance(node, dict) or "values" not in node:
             raise self._fail(path, "expected a mapping with 'values' and 'units'")
         arr = self.array(node["values"], path + ".values", lo, hi, len(shape))
@@ -148,7 +151,7 @@ class _Reader:
 def load_aircraft(name_or_path: str) -> Aircraft:
     """Load a bundled aircraft by name (e.g. ``f99a``) or a YAML file by path."""
     path = pathlib.Path(name_or_path)
-    if not path.suffix:
+    if not path.suffix and not path.is_file():
         candidate = BUNDLED_DIR / f"{name_or_path}.yaml"
         if not candidate.exists():
             known = [p.stem for p in BUNDLED_DIR.glob("*.yaml")]
@@ -159,6 +162,8 @@ def load_aircraft(name_or_path: str) -> Aircraft:
         text = path.read_text()
     except OSError as exc:
         raise AircraftFileError(source, "<file>", f"cannot read: {exc.strerror}") from None
+    except UnicodeDecodeError:
+        raise AircraftFileError(source, "<file>", "not a text (UTF-8) file") from None
     try:
         data = yaml.safe_load(text)
     except yaml.YAMLError as exc:
@@ -194,7 +199,8 @@ def parse_aircraft(data: object, source: str, text: str = "") -> Aircraft:
     n_roll = r.axis("controls.roll_rate_max.load_factor", -20.0, 20.0)
     m_roll = r.axis("controls.roll_rate_max.mach", 0.0, 10.0)
     if n_roll.size < 2 or m_roll.size < 2:
-        raise AircraftFileError(source, "controls.roll_rate_max", "needs two or more points per axis")
+        raise AircraftFileError(source, "controls.roll_rate_max",
+                                "needs two or more points per axis")
     roll = r.table("controls.roll_rate_max", (n_roll.size, m_roll.size), 1e-3, 1000.0)
     n_cap = r.axis("controls.roll_capture_time_90.load_factor", -20.0, 20.0)
     cap = r.table("controls.roll_capture_time_90", (n_cap.size,), 1e-3, 100.0)

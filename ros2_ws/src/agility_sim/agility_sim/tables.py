@@ -76,7 +76,7 @@ class Table1D:
         """Return (y, clamped) at ``x``; y has shape x.shape or (k, *x.shape)."""
         values, clamped = self.fields(x)
         clamped = np.asarray(clamped)
-        return np.stack(values).reshape(*self.y.shape[:-1], *clamped.shape), clamped
+        return np.stack(values).reshape(self.y.shape[:-1] + clamped.shape), clamped
 
     def fields(self, x) -> tuple[list[np.ndarray], np.ndarray]:
         """([y_0, ..., y_k-1], clamped) at ``x``: one array per quantity (the hot path)."""
@@ -115,7 +115,7 @@ class Table2D:
         """Return (z, clamped) at (``x``, ``y``), broadcast together."""
         values, clamped = self.fields(x, y)
         clamped = np.asarray(clamped)
-        return np.stack(values).reshape(*self.z.shape[:-2], *clamped.shape), clamped
+        return np.stack(values).reshape(self.z.shape[:-2] + clamped.shape), clamped
 
     def fields(self, x, y) -> tuple[list[np.ndarray], np.ndarray]:
         """([z_0, ..., z_k-1], clamped) at (``x``, ``y``): one array per quantity."""

@@ -6,7 +6,7 @@ import csv
 import sys
 
 import numpy as np
-from agility_sim.errors import AgilityError
+from agility_sim.errors import AgilityError, InputRangeError
 from agility_sim.maneuvers import MANEUVERS, build_maneuver, fly
 from agility_sim.maneuvers.library import COMMON_PARAMS, parse_value
 from agility_sim.maneuvers.runner import EVENT_NAMES, FlightRun
@@ -79,6 +79,8 @@ def prepare(args):
     mach = check_mach(ac, spec.mach if args.mach is None else args.mach)
     alt_ft = spec.altitude_ft if args.alt_ft is None else args.alt_ft
     check_altitude_ft(alt_ft)
+    if not 1e-4 <= args.dt <= 0.1:  # also refuses NaN
+        raise InputRangeError("--dt", args.dt, "0.0001..0.1 s")
     man = build_maneuver(args.maneuver, parse_sets(args.set), mach=mach, altitude_ft=alt_ft)
     return ac, man
 

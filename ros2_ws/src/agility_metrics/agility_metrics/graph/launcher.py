@@ -341,9 +341,12 @@ class Graph:
                 if time.monotonic() - t0 > self.discovery_timeout_s:
                     late = sorted(n for n, p in self.procs.items()
                                   if self.ready.get(n) != p.popen.pid)
-                    self.result.crashes.append(f"discovery timed out after "
-                                               f"{self.discovery_timeout_s:g} s; not ready: "
-                                               f"{', '.join(late)}")
+                    for n in late:  # their stacks go to their logs (faulthandler)
+                        self.procs[n].popen.send_signal(signal.SIGUSR1)
+                    self.result.crashes.append(
+                        f"discovery timed out after {self.discovery_timeout_s:g} s; not ready: "
+                        + ", ".join(f"{n} (pid {self.procs[n].popen.pid}, reported "
+                                    f"{self.ready.get(n)})" for n in late))
                     return
             self.responsible[i] = set(metric_nodes)
             self.go_pub.publish(self.UInt32(data=i))

@@ -114,8 +114,12 @@ class Player(GraphNode):
         executor.spin_once(timeout_sec=0)
 
     def wait_acked(self) -> None:
-        for p in self.pubs.values():
-            p.wait_for_all_acked(Duration(seconds=5))
+        for name, p in self.pubs.items():
+            t = time.monotonic()
+            ok = p.wait_for_all_acked(Duration(seconds=5))
+            if not ok or time.monotonic() - t > 0.5:
+                self.get_logger().warning(f"{name}: acknowledgements took "
+                                          f"{time.monotonic() - t:.2f} s (ok={ok})")
 
 
 def main(args: list[str] | None = None) -> int:

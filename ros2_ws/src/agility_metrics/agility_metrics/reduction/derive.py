@@ -6,10 +6,13 @@ noisy. A channel's white-noise level is estimated from its second differences,
 barely moves. The record counts as noisy when a state that cannot jitter physically
 (altitude, airspeed, Mach, position: :data:`WITNESSES`) has ``sigma`` above the noise floor
 of its kind (:data:`channels.NOISE_FLOOR`: 0.05 m, 0.02 m/s, 1e-4 Mach). Then each
-continuous channel whose own ``sigma`` exceeds its floor (e.g. 0.011 deg, 0.002 g) is
-replaced by a Savitzky-Golay fit: polynomial order 3, window ``smooth_window_s``
-(default 0.5 s, i.e. 11 samples at 20 Hz, 51 at 100 Hz; a -3 dB bandwidth near 2.5 Hz).
-Commands (throttle, speed brake) and flag words are never smoothed. Clean data, such as
+position, altitude, speed, Mach and angle channel whose own ``sigma`` exceeds its floor
+(0.05 m, 0.02 m/s, 1e-4, 0.011 deg) is replaced by a Savitzky-Golay fit: polynomial order
+3, window ``smooth_window_s`` (default 0.5 s, i.e. 11 samples at 20 Hz, 51 at 100 Hz; a
+-3 dB bandwidth near 2.5 Hz), twice that for the pitch attitude and flight-path angle,
+whose rates the metrics take by differencing (:data:`DIFFERENTIATED`). Rates, load factors, forces, commands (throttle, speed
+brake) and flag words are never smoothed (:data:`SMOOTHED_KINDS` says why); the metrics'
+own derivatives of them use the Savitzky-Golay derivative instead (below). Clean data, such as
 this project's own bags, pass unchanged (``--smooth on|off`` overrides).
 
 **Derivatives** of channels (roll rate, load-factor rate, heading and flight-path rates,
@@ -25,7 +28,7 @@ the turn kinematics atan2(V cos(gamma) psi', V gamma' + g cos(gamma)), normal lo
 from the kinematics, roll rate, angle of attack from pitch attitude (zero sideslip) or the
 reverse, lift = N_z W, available load factor from the aircraft model, h_e = h + V^2/2g,
 P_s, weight rate. Thrust, drag and throttle cannot be derived without an engine model and
-stay NaN (their metrics then say so).
+stay absent (the metrics then use the kinematic forms, or say what is missing).
 """
 
 from __future__ import annotations
@@ -96,6 +99,16 @@ def rate(t: np.ndarray, x: np.ndarray, window_s: float) -> np.ndarray:
     return derivatives.smoothed(t, x, w if w >= 5 else 0)
 
 
+#: Kinds that are smoothed: states that the metrics differentiate or threshold finely.
+#: Rates, load factors and forces are left raw: their noise is far below the metrics'
+#: thresholds (5 deg/s, 0.5 g, 5 % of a spool), while their steps (a roll stopping, a
+#: g-onset) would ring through any smoother and fake an early start.
+SMOOTHED_KINDS = ("position", "length", "speed", "ratio", "angle")
+
+#: Attitudes whose rate the metrics take by differencing (pitch rate for PA, gamma' for
+#: Herbst): smoothed over twice the window.
+DIFFERENTIATED = ("pitch_angle_rad", "flight_path_angle_rad")
+
 #: States that cannot physically jitter from one sample to the next: white noise on any
 #: of them means the record carries measurement noise. (Bank or roll rate can legitimately
 #: chatter in a simulation, so they do not decide.)
@@ -129,11 +142,12 @@ def smooth_noisy(h: dict[str, np.ndarray], cfg: Conditioning, notes: Notes) -> N
         return
     for name, x in list(h.items()):
         ch = CHANNELS.get(name)
-        if ch is None or ch.kind not in NOISE_FLOOR:
+        if ch is None or ch.kind not in SMOOTHED_KINDS:
             continue
         sigma = noise_sigma(x)
         if cfg.smooth == "on" or sigma > NOISE_FLOOR[ch.kind]:
-            h[name] = sg_smooth(t, x, cfg.smooth_window_s, cfg.smooth_order)
+            window = cfg.smooth_window_s * (2.0 if name in DIFFERENTIATED else 1.0)
+            h[name] = sg_smooth(t, x, window, cfg.smooth_order)
             notes.smoothed[name] = sigma
 
 
@@ -247,7 +261,4 @@ def derive(h: dict[str, np.ndarray], weight_n: float | None, aircraft, cfg: Cond
         put("speedbrake", 0.0, "assumed stowed (no channel)")
     if not have("flags"):
         put("flags", 0.0, "none recorded")
-    for name in CHANNELS:
-        if name not in h:
-            notes.unavailable.append(name)
-            h[name] = np.full(n, np.nan)
+    notes.unavailable = [name for name in CHANNELS if name not in h]

@@ -21,7 +21,8 @@ one claims its time span, so later ones do not reuse it):
 
 Thresholds are in :class:`Thresholds`. Windows get up to ``pre_margin_s`` of the data
 before (none for combat cycles and scissors, whose metrics count from the roll-in) and
-``post_margin_s`` after, never reaching into another test point or past a segment. Each test point
+``post_margin_s`` after (none for the trajectory maneuvers, whose metrics run to the end
+of their window), never reaching into another test point or past a segment. Each test point
 carries its detected marks (roll-in, 180 deg, unload, transitions, capture ...) for the
 plots and for the cross-check against recorded maneuver events.
 """
@@ -38,6 +39,8 @@ from agility_metrics.reduction.derive import rate
 D2R = np.pi / 180.0
 KT = 1852.0 / 3600.0
 NO_PRE_MARGIN = ("combat_cycle", "scissors")
+#: trajectory maneuvers whose metrics run to the end of the data they are given
+NO_POST_MARGIN = ("scissors", "vertical_loop", "max_accel")
 HOLD_SLACK = 0.6  #: detection accepts holds of 60 % of the metric's (which decides validity)
 
 
@@ -184,7 +187,8 @@ class Detector:
             hi = pts[j + 1][0] if j + 1 < len(pts) else f.n
             pre = 0.0 if tp.maneuver in NO_PRE_MARGIN else self.th.pre_margin_s
             w0 = max(lo, a - (f.k(pre) if pre > 0 else 0))
-            w1 = min(hi, b + f.k(self.th.post_margin_s))
+            post = 0.0 if tp.maneuver in NO_POST_MARGIN else self.th.post_margin_s
+            w1 = min(hi, b + (f.k(post) if post > 0 else 0))
             tp.i0, tp.i1 = w0, w1
             tp.start_s, tp.end_s = f.at(w0), f.at(w1 - 1)
             tp.info.update(self._condition(a))
@@ -241,9 +245,15 @@ class Detector:
         moving[:-lag] |= moving[lag:]  # the lag puts the mark late; pull it back
         trans = []
         for a, b in runs(moving, join=f.k(0.5)):
-            b = min(b, f.n - 1)
-            if abs(thr[b] - thr[a]) >= th.throttle_step and self._free(a, b):
-                trans.append((a, b))
+            # split where the lever reverses (max -> idle -> max with a short dwell)
+            d = np.sign(np.round(np.diff(thr[a:min(b + 1, f.n)]), 9))
+            nz = np.flatnonzero(d)
+            cuts = [a] + [a + int(nz[i]) + 1 for i in range(1, nz.size)
+                          if d[nz[i]] != d[nz[i - 1]]] + [b]
+            for u, v in zip(cuts[:-1], cuts[1:], strict=True):
+                v = min(v, f.n - 1)
+                if abs(thr[v] - thr[u]) >= th.throttle_step and self._free(u, v):
+                    trans.append((u, v))
         groups: list[list[tuple[int, int]]] = []
         for tr in trans:
             if groups and f.t[tr[0]] - f.t[groups[-1][-1][1]] <= th.dwell_max_s:
@@ -286,7 +296,11 @@ class Detector:
     def _spool_flags(self, tp: TestPoint, a: int, b: int, stop: int, direction: str) -> None:
         """Flag a dwell that ends before thrust is within 5 % of its new steady value."""
         f = self.f
-        if f.thrust is None or not np.isfinite(f.thrust[a:stop]).all() or stop - b < 3:
+        if stop - b < 3:
+            tp.flags.append(f"dwell too short for a full spool after the throttle move {direction} "
+                            f"at {f.at(a):.1f} s (no dwell before the next move)")
+            return
+        if f.thrust is None or not np.isfinite(f.thrust[a:stop]).all():
             return
         tr = f.thrust
         tail = tr[max(b, stop - f.k(0.5)):stop]

@@ -79,6 +79,17 @@ def compute(tp: TestPoint, h: Mapping[str, np.ndarray], aircraft,
     return compute_maneuver_metrics(tp.maneuver, part, detected_events(tp), ctx)
 
 
+def compute_safe(tp: TestPoint, h: Mapping[str, np.ndarray], aircraft,
+                 smoothing_window: int = 0) -> tuple[dict[str, MetricResult], list[str]]:
+    """:func:`compute`, with a missing channel or a failure turned into a flag."""
+    try:
+        return compute(tp, h, aircraft, smoothing_window), []
+    except KeyError as exc:
+        return {}, [f"metrics not computed: channel {exc.args[0]!r} unavailable"]
+    except Exception as exc:  # noqa: BLE001 - one test point never sinks the reduction
+        return {}, [f"metrics not computed: {type(exc).__name__}: {exc}"]
+
+
 def _overlaps(a0: float, a1: float, b0: float, b1: float) -> bool:
     return a0 < b1 and b0 < a1
 

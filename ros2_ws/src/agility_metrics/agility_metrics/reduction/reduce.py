@@ -24,9 +24,18 @@ from agility_metrics.reduction.derive import Conditioning, Notes, derive, smooth
 from agility_metrics.reduction.detect import TestPoint, Thresholds, detect
 from agility_metrics.reduction.errors import ReductionError, UnreadableError
 from agility_metrics.reduction.extract import Extracted, extract
-from agility_metrics.reduction.timeseries import Quality, Series, assemble, clean_series, segments
+from agility_metrics.reduction.timeseries import (
+    Quality,
+    Series,
+    assemble,
+    clean_series,
+    make_uniform,
+    segments,
+    split_limit,
+)
 
 RECORD_TIME = "_record_time"
+EPOCH_LIKE_S = 1e6  #: first stamps beyond this are epoch times; shown relative to the input
 #: channels whose rate matters for event timing (flagged if any is below min_rate_hz)
 TIMING_CHANNELS = ("bank_angle_rad", "roll_rate_rad_s", "heading_rad", "load_factor",
                    "pitch_angle_rad", "throttle", "true_airspeed_mps", "altitude_m")
@@ -89,6 +98,7 @@ class InputResult:
     live_metrics: list[dict] = field(default_factory=list)
     crosscheck: list[dict] = field(default_factory=list)
     metadata: dict = field(default_factory=dict)
+    time_origin_s: float = 0.0  #: epoch time of t = 0 when the input had epoch stamps
     error: str | None = None
 
 
@@ -172,13 +182,26 @@ def _reduce_into(res: InputResult, options: ReduceOptions) -> None:
         raise ChannelMapError(f"aircraft {res.aircraft!r}: {exc}") from None
     q = res.quality
     h = _history(ex, q)
-    _quality_issues(q, res.issues)
+    if h[TIME][0] > EPOCH_LIKE_S:  # epoch stamps: count from the first second of the input
+        origin = float(np.floor(h[TIME][0]))
+        res.time_origin_s = origin
+        h[TIME] = h[TIME] - origin
+        q.gaps = [(a - origin, b - origin) for a, b in q.gaps]
+        for e in res.events:
+            e["time_s"] -= origin
+        for m in res.live_metrics:
+            m["stamp_s"] -= origin
+    _quality_issues(q, res.issues, split_limit(h[TIME]))
     cfg = options.conditioning
     slow = sorted(k for k in TIMING_CHANNELS if q.channel_rate_hz.get(k, math.inf)
                   < options.min_rate_hz and k in ex.series)
     n_tp = 0
     for k, (i0, i1) in enumerate(segments(h, q.gaps, h.get(RECORD_TIME))):
         seg = {name: v[i0:i1].copy() for name, v in h.items()}
+        if make_uniform(seg):
+            res.issues.append(f"record {k}: resampled onto a uniform "
+                              f"{1.0 / float(np.median(np.diff(seg[TIME]))):.1f} Hz grid "
+                              "(linear) across its gaps or jitter")
         stamps = seg[TIME].copy()
         seg[TIME], offset = _segment_time(seg)
         notes = Notes()
@@ -189,9 +212,16 @@ def _reduce_into(res: InputResult, options: ReduceOptions) -> None:
         res.segments.append(info)
         window = _smoothing_window(notes, seg[TIME], cfg)
         seg_gaps = [(a - offset, b - offset) for a, b in q.gaps]
-        for tp in detect(seg, options.thresholds):
+        try:
+            points = detect(seg, options.thresholds)
+        except KeyError as exc:
+            res.issues.append(f"record {k}: no test-point detection: channel {exc.args[0]!r} "
+                              "unavailable")
+            points = []
+        for tp in points:
             n_tp += 1
-            metrics = mapping.compute(tp, seg, ac, window)
+            metrics, cflags = mapping.compute_safe(tp, seg, ac, window)
+            tp.flags += cflags
             rate = 1.0 / float(np.median(np.diff(seg[TIME][tp.i0:tp.i1]))) \
                 if tp.i1 - tp.i0 > 1 else math.nan
             metrics, dflags = mapping.apply_data_flags(metrics, tp, seg_gaps, rate, slow,
@@ -203,7 +233,7 @@ def _reduce_into(res: InputResult, options: ReduceOptions) -> None:
     res.crosscheck = crosscheck.cross_check(res)
 
 
-def _quality_issues(q: Quality, issues: list[str]) -> None:
+def _quality_issues(q: Quality, issues: list[str], limit: float) -> None:
     if q.out_of_order:
         issues.append(f"{q.out_of_order} samples out of time order (sorted)")
     if q.duplicates:
@@ -213,9 +243,10 @@ def _quality_issues(q: Quality, issues: list[str]) -> None:
     if q.nonfinite:
         issues.append(f"{q.nonfinite} non-finite samples dropped")
     for a, b in q.gaps:
-        issues.append(f"data gap {a:.3f}-{b:.3f} s ({b - a:.3f} s)")
+        kind = "record break" if b - a > limit else "data gap"
+        issues.append(f"{kind}: no data {a:.3f}-{b:.3f} s ({b - a:.3f} s)")
     if q.resampled:
-        issues.append(f"resampled onto a uniform {q.rate_hz:.1f} Hz grid (linear)")
+        issues.append(f"channels merged onto a uniform {q.rate_hz:.1f} Hz grid (linear)")
 
 
 def reduce_inputs(paths: list[str | Path], options: ReduceOptions | None = None) -> Reduction:

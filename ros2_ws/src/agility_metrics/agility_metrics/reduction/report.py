@@ -65,7 +65,11 @@ def _plot(inp: InputResult, tp: TestPointResult, path: Path) -> bool:
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    h = seg.history
+    nan = np.full(seg.history["time_s"].size, np.nan)
+    h = {k: seg.history.get(k, nan) for k in (
+        "time_s", "altitude_m", "calibrated_airspeed_mps", "bank_angle_rad", "roll_rate_rad_s",
+        "load_factor", "load_factor_available", "heading_rad", "flight_path_angle_rad",
+        "pitch_angle_rad", "throttle", "speedbrake", "specific_excess_power_mps")}
     p = tp.point
     t = h["time_s"]
     sel = slice(p.i0, p.i1)

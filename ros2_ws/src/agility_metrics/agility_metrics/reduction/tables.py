@@ -81,6 +81,7 @@ def reduction_dict(red: Reduction) -> dict:
     for inp in red.inputs:
         d = {"path": inp.path, "kind": inp.kind, "error": inp.error, "channel_map": inp.map_name,
              "channel_map_origin": inp.map_origin, "aircraft": inp.aircraft,
+             "time_origin_s": inp.time_origin_s,
              "issues": inp.issues, "quality": _quality(inp),
              "segments": [{"index": s.index, "start_s": s.start_s, "end_s": s.end_s,
                            "samples": s.samples, "time_offset_s": s.time_offset_s,

@@ -4,8 +4,9 @@ Steps, per channel: drop non-finite samples, stable-sort by time (counting out-o
 samples), drop repeated time stamps (keeping the first; counting them), unwrap angles that
 the map marks ``unwrap``. Then all channels go onto one grid:
 
-- if every channel shares one set of uniformly spaced stamps (a single topic or a CSV
-  without jitter or gaps) the grid *is* those stamps and no value changes;
+- if every channel shares one set of stamps (a single topic, or a CSV) the grid *is* those
+  stamps and no value changes; each contiguous record that is not uniformly spaced (short
+  gaps, jitter) is later resampled on its own (:func:`make_uniform`);
 - otherwise the grid is uniform at the median spacing of the most densely sampled channel,
   over the span that the required channels cover, and channels are interpolated linearly
   (flag words: previous sample).
@@ -75,7 +76,7 @@ def clean_series(s: Series, q: Quality) -> Series:
         order = np.argsort(t, kind="stable")
         t, v = t[order], v[order]
     if t.size > 1:
-        same = np.diff(t) <= 1e-9 * np.maximum(1.0, np.abs(t[1:]))
+        same = np.diff(t) <= 1e-9 + 4.0 * np.spacing(np.abs(t[1:]))
         if same.any():
             q.duplicates += int(same.sum())
             keep = np.concatenate(([True], ~same))
@@ -120,13 +121,11 @@ def assemble(series: dict[str, Series], required: list[str], q: Quality,
     tm = series[master].t
     same = all(s.t.size == tm.size and np.array_equal(s.t, tm) for s in series.values())
     dtm = _median_dt(tm)
-    d = np.diff(tm)
-    uniform = bool(d.size) and float(d.max()) <= 1.5 * dtm and float(d.min()) >= 0.5 * dtm
     gaps: list[tuple[float, float]] = []
     for s in series.values():
         gaps += find_gaps(s.t)
     q.gaps = _merge(gaps)
-    if same and uniform:
+    if same:  # one set of stamps: keep them (segments are made uniform one by one)
         grid = tm
         out = {TIME: grid.copy()}
         for k, s in series.items():
@@ -153,6 +152,40 @@ def assemble(series: dict[str, Series], required: list[str], q: Quality,
     return out
 
 
+def is_uniform(t: np.ndarray) -> bool:
+    """Equally spaced within half a step (jitter allowed, no gaps)."""
+    d = np.diff(t)
+    if not d.size:
+        return True
+    dt = float(np.median(d))
+    return float(d.max()) <= 1.5 * dt and float(d.min()) >= 0.5 * dt
+
+
+def make_uniform(h: dict[str, np.ndarray]) -> bool:
+    """Resample a segment onto a uniform grid at its median step, in place (True if done)."""
+    t = h[TIME]
+    if t.size < 3 or is_uniform(t):
+        return False
+    dt = _median_dt(t)
+    n = int(np.floor((t[-1] - t[0]) / dt + 1e-6)) + 1
+    grid = t[0] + dt * np.arange(n)
+    for k, v in list(h.items()):
+        if k == TIME:
+            continue
+        if CHANNELS.get(k) is not None and CHANNELS[k].kind == "bits":
+            i = np.clip(np.searchsorted(t, grid, side="right") - 1, 0, t.size - 1)
+            h[k] = v[i]
+        else:
+            h[k] = np.interp(grid, t, v)
+    h[TIME] = grid
+    return True
+
+
+def split_limit(t: np.ndarray) -> float:
+    """Gaps longer than this split a history into separate records [s]."""
+    return max(SPLIT_MIN_SAMPLES * _median_dt(t), SPLIT_MIN_S) if t.size > 1 else SPLIT_MIN_S
+
+
 def gap_mask(t: np.ndarray, gaps: list[tuple[float, float]]) -> np.ndarray:
     """True at grid times strictly inside a gap."""
     m = np.zeros(t.size, dtype=bool)
@@ -172,9 +205,8 @@ def segments(h: dict[str, np.ndarray], gaps: list[tuple[float, float]],
     n = t.size
     if n < 2:
         return [(0, n)] if n else []
-    dt = _median_dt(t)
     cut = np.zeros(n - 1, dtype=bool)
-    lim = max(SPLIT_MIN_SAMPLES * dt, SPLIT_MIN_S)
+    lim = split_limit(t)
     for a, b in gaps:
         if b - a > lim:
             i = int(np.searchsorted(t, a, side="right"))

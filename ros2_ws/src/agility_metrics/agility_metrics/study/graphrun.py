@@ -47,8 +47,15 @@ def fly_spec(spec: RunSpec, aircraft_name: str, bags: Path, dt_s: float = 0.01,
     problems = result.crashes + [f"metrics missing from {m}" for m in result.missing]
     if result.interrupted:
         problems.append("interrupted")
-    history = bagio.read_history(bag)
-    events = bagio.read_events(bag)
+    if problems or not bag.exists():
+        return RunRecord(spec, "failed", "; ".join(problems) or "no bag recorded", aircraft_name,
+                         dt_s, "graph", wall, bag=bagio.BAG_SUBDIR if bag.exists() else "")
+    try:
+        history = bagio.read_history(bag)
+        events = bagio.read_events(bag)
+    except ValueError as exc:
+        return RunRecord(spec, "failed", str(exc), aircraft_name, dt_s, "graph", wall,
+                         bag=bagio.BAG_SUBDIR)
     ends = [e for e in events if e["event"] in ("END", "ABORT")]
     completed = bool(ends and ends[-1]["event"] == "END")
     reason = ends[-1]["reason"] if ends else "no END event in the bag"
@@ -56,10 +63,7 @@ def fly_spec(spec: RunSpec, aircraft_name: str, bags: Path, dt_s: float = 0.01,
     ac = load_aircraft(aircraft_name)
     rec = record_of(flown, aircraft_name, "graph", dt_s, aircraft=ac,
                     bag=bagio.BAG_SUBDIR)
-    if problems:
-        rec.status = "failed"
-        rec.reason = "; ".join(problems)
-    elif not history or len(history["time_s"]) < 2:
+    if len(history["time_s"]) < 2:
         rec.status, rec.reason = "failed", "no state recorded"
     bagio.annotate(bag, rec)
     return rec

@@ -24,7 +24,7 @@ TA_SWEEP_MACH = np.linspace(0.30, 0.90, 601)
 
 
 def _e(value, units: str, source: str, reason: str = "") -> dict:
-    v = float(np.asarray(value))
+    v = float(np.ravel(np.asarray(value, dtype=float))[0])
     ok = math.isfinite(v)
     return {"value": v if ok else None, "units": units, "valid": ok, "reason": reason,
             "source": source}
@@ -43,8 +43,10 @@ def point_rows(rec, aircraft) -> dict[str, dict]:
     from agility_metrics import point_metrics as pm
 
     spec = rec.spec
-    h = spec.altitude_ft * FT_M
-    m = spec.mach
+    # one-element arrays: the point metrics are vectorised, and shape-(1,) inputs keep every
+    # table lookup on its array path
+    h = np.array([spec.altitude_ft * FT_M])
+    m = np.array([spec.mach])
     kw = _design(rec, aircraft)
     out: dict[str, dict] = {}
     if spec.kind == "metrics":
@@ -58,9 +60,9 @@ def point_rows(rec, aircraft) -> dict[str, dict]:
                                             src)
         out["eidetics_axial"] = _e(d["axial_agility_mps2"], "m/s^2", src)
         out["mcatee_turn_rate"] = _e(d["mcatee_turn_rate_rad_s"], "rad/s", src)
-        out["mcatee_bleed_rate"] = _e(float(d["mcatee_bleed_rate_kcas_s"]) * KT_MPS, "m/s^2",
+        out["mcatee_bleed_rate"] = _e(np.asarray(d["mcatee_bleed_rate_kcas_s"]) * KT_MPS, "m/s^2",
                                       src, "dV_CAS/dt at max g")
-        out["mcatee_accel_rate"] = _e(float(d["mcatee_accel_1g_kcas_s"]) * KT_MPS, "m/s^2",
+        out["mcatee_accel_rate"] = _e(np.asarray(d["mcatee_accel_1g_kcas_s"]) * KT_MPS, "m/s^2",
                                       src, "dV_CAS/dt at 1 g")
         out.update(_table13(aircraft, h, kw))
     elif spec.trajectory == 2:
@@ -78,7 +80,7 @@ def point_rows(rec, aircraft) -> dict[str, dict]:
         aa = pm.axial_agility_point(aircraft, h, m, transition_time_s=dt, **kw)
         src = "point_metrics.axial_agility_point(spool time x scale)"
         out["eidetics_axial"] = _e(aa.value_mps2, "m/s^2", src,
-                                   f"delta P_s {float(aa.delta_ps_mps) / FT_M:.1f} ft/s at 1 g")
+                                   f"delta P_s {float(np.ravel(aa.delta_ps_mps)[0]) / FT_M:.1f} ft/s at 1 g")
         out["transition_time"] = _e(aa.transition_time_s, "s", src)
     return out
 
@@ -89,10 +91,10 @@ def _table13(aircraft, h, kw) -> dict[str, dict]:
     from agility_metrics.point import corner
 
     cm, _ = corner(aircraft, h, kw["weight_n"], kw["wing_area_scale"])
-    cm = float(cm)
+    cm = np.asarray(cm, dtype=float).reshape(1)
     at_c = pm.torsional_agility_point(aircraft, h, cm, **kw)
-    sweep = pm.torsional_agility_point(aircraft, np.full_like(TA_SWEEP_MACH, h), TA_SWEEP_MACH,
-                                       **kw)
+    sweep = pm.torsional_agility_point(aircraft, np.full_like(TA_SWEEP_MACH, h[0]),
+                                       TA_SWEEP_MACH, **kw)
     k = int(np.nanargmax(sweep.value_rad_s2))
     src = "point_metrics.torsional_agility_point"
     return {"corner_mach": _e(cm, "-", "point.corner"),

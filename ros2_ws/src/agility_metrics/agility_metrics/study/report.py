@@ -21,6 +21,7 @@ from agility_metrics.study.results import ResultSet
 from agility_metrics.study.settings import ALL_SETTINGS, TRAJECTORIES
 from agility_metrics.study.tables import (
     SLOPE_TABLES,
+    decimals_of,
     diff_pct,
     write_ours_layout,
     write_slope_table,
@@ -40,6 +41,49 @@ BASELINE_TOLERANCE = 0.10
 #: (table, block variation) of each baseline column compared against the 10 % target
 BASELINES = ((23, "tw_w_fixed"), (24, "tw_w_fixed"), (25, "tw_w_fixed"), (26, "g_onset"),
              (27, "roll_rate"), (28, "g_onset"), (28, "power_time"))
+
+
+#: why the reproduction differs where it does (mechanisms; the numbers are in the tables)
+KNOWN_DIFFERENCES = (
+    ("Trajectory 1 distance and Mach (Tables 23, 26)",
+     "The thesis's down-range distances are V-shaped with their minimum at the baseline in "
+     "all four design modes, which x at the top of a loop is not. Its own Table 23 baseline "
+     "is inconsistent: h_mid 12,940 ft with E_mid/E_0 0.7174 implies M 0.377 at the mid point, "
+     "not the tabulated M_final 0.4240, so M_final (and probably the distance) are taken at "
+     "another point than the mid point, which the thesis does not define. Ours are all at the "
+     "top of the loop (gamma = 180 deg)."),
+    ("Trajectory 2 Mach and energy (Tables 24, 27)",
+     "At M 0.4 the F-99A gains energy at max g (Table 21: +1.19 kt/s), but the thesis's "
+     "scissors loses it (E 0.9525), so its trajectory code flew more normal force than its "
+     "point metrics. The aircraft is not tuned to fit; the geometry (one reversal, 74-deg "
+     "legs) only fits distance and time."),
+    ("Trajectory 3 control-rate studies (Table 28)",
+     "Table 25 (instant unload and power) reproduces to 1 %, so the aircraft's acceleration "
+     "is right; the 0.5-0.7 s shortfall of both Table 28 baselines lies in how the -2 g/s "
+     "unload is flown (the thesis's unload costs about twice our time per g/s: 5.8 s at "
+     "-1 g/s, 4.5 s at -3 g/s)."),
+    ("Herbst axial agility (Tables 7, 9)",
+     "Turn and pitch agility reproduce to 0.5 % (they follow psi'' = -psi' V'/V); axial "
+     "agility depends on the rate of change of thrust minus drag along the path (thrust "
+     "lapse and drag rise with Mach), which the reconstructed model does not pin: the "
+     "thesis's thrust and drag curves (Figs. 12-18) are missing."),
+    ("Kalviste V/Vc and Dorn EA (Tables 14-19)",
+     "Our maximum-g turns keep more speed than the thesis's (V/Vc higher), as METRICS.md "
+     "§4.1 and §9 item 9 found: the thesis's Kalviste turns need about 0.7 g more normal "
+     "force than q S C_Lmax / W. The energy integral EA is a small difference of large "
+     "numbers and changes sign where our turn gains energy."),
+    ("Eidetics axial agility vs power-transition time (Table 32)",
+     "The thesis's Delta P_s = 586.4 ft/s is not the Table 10 state pair (381 ft/s at 1 g, "
+     "190.7 ft/s^2 over 2 s); its states are not stated. We use the Table 10 states with the "
+     "spool time x (1 + d), so the values are lower but the slope (-1.280) is the same."),
+    ("Eidetics pitch agility (Tables 29, 31)",
+     "The 1-s mean pitch rate depends on how angle of attack builds during the g-onset. "
+     "Trajectory 3 ends before 5 s (the thesis's baseline too, at 4.8 s), so the 5-s mean "
+     "is undefined for it here; the thesis printed one anyway."),
+    ("Table 6, trajectory 3 pitch rows",
+     "The thesis's 1-s and 5-s rows are swapped (Table 31's 1-s values fit to -2.263), and "
+     "its power-rate column repeats the g-onset column; we follow its layout."),
+)
 
 
 @dataclass
@@ -172,8 +216,10 @@ def compare_baselines(res: ResultSet, s: Summary) -> None:
             ok = d is not None and abs(d) <= 100 * BASELINE_TOLERANCE
             s.baseline_cells += 1
             s.baseline_within += int(ok)
+            text = r.cells[block.levels_pct.index(0.0)]
             s.baseline_rows.append({"table": n, "variation": variation, "output": r.key,
-                                    "label": r.label, "thesis": th, "ours": ours,
+                                    "label": r.label, "thesis": th, "thesis_text": text,
+                                    "ours": ours, "format": f".{decimals_of(text) + 1}f",
                                     "diff_pct": d, "within": ok})
 
 
@@ -286,8 +332,8 @@ def report_markdown(res: ResultSet, s: Summary) -> str:
               "| Table | Study | Output | Thesis | Ours | Δ % | within 10 % |",
               "|---|---|---|---|---|---|---|"]
     for b in s.baseline_rows:
-        lines.append(f"| {b['table']} | {b['variation']} | {b['label']} | {b['thesis']} | "
-                     f"{_fmt(b['ours'], '.4g')} | {_fmt(b['diff_pct'])} | "
+        lines.append(f"| {b['table']} | {b['variation']} | {b['label']} | {b['thesis_text']} | "
+                     f"{_fmt(b['ours'], b['format'])} | {_fmt(b['diff_pct'])} | "
                      f"{'yes' if b['within'] else '**no**'} |")
     lines += ["", "## Trajectory settings (what was flown for each table)", ""]
     for st in ALL_SETTINGS.values():
@@ -295,7 +341,10 @@ def report_markdown(res: ResultSet, s: Summary) -> str:
     lines += ["", "Trajectories: " + "; ".join(
         f"#{t.number} {t.name} = `{t.maneuver}` at M {t.mach}, {t.altitude_ft:,.0f} ft"
         for t in TRAJECTORIES.values()), ""]
-    lines += ["## The thesis's own consistency", "",
+    lines += ["## Why the reproduction differs where it does", ""]
+    for title, text in KNOWN_DIFFERENCES:
+        lines += [f"- **{title}.** {text}"]
+    lines += ["", "## The thesis's own consistency", "",
               "Tables 3-6 recomputed from the thesis's Appendix B with the same fit: "
               f"{len(s.thesis_inconsistent)} printed slopes differ by more than 2 %:", ""]
     for d in s.thesis_inconsistent:

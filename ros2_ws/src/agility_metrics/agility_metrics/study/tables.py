@@ -41,6 +41,12 @@ def fmt_parts(parts: tuple[float, ...] | None, like: str) -> str:
     return "/".join(out) if len(out) == 2 else f"{out[0]}/{out[1]} {out[2]}"
 
 
+def thesis_text(cell: str) -> str:
+    """A transcribed cell as the thesis prints it (``a/b/c`` -> ``a/b c``)."""
+    parts = cell.split("/")
+    return f"{parts[0]}/{parts[1]} {parts[2]}" if len(parts) == 3 else cell
+
+
 def diff_pct(ours: float | None, thesis: float | None) -> float | None:
     if ours is None or thesis is None or thesis == 0.0:
         return None
@@ -77,7 +83,8 @@ def _value_sections(res: ResultSet, t: ThesisTable):
             ours = our_cells(res, t, b, r)
             diffs = [fmt(diff_pct(o[0], th), 1) for o, th in zip(ours, r.values, strict=True)]
             label = f"{r.label}" + (f" [{r.units}]" if r.units and r.units not in r.label else "")
-            rows.append((label, [o[1] for o in ours], list(r.cells), diffs, ours, r))
+            rows.append((label, [o[1] for o in ours], [thesis_text(c) for c in r.cells], diffs,
+                         ours, r))
         yield b, rows
 
 

@@ -61,6 +61,7 @@ class GraphNode(Node):
         self._subscriptions_by_topic: dict[str, object] = {}
         self._ready_pub = self.create_publisher(String, READY.name, READY.qos)
         self._go_sub = self.create_subscription(UInt32, GO.name, self._on_go, GO.qos)
+        self._waiting_since = time.monotonic()
         self._ready_timer = self.create_timer(READY_POLL_S, self._check_ready, clock=self.steady)
 
     # -- parameters and endpoints --------------------------------------------------------
@@ -80,20 +81,28 @@ class GraphNode(Node):
         return s
 
     # -- handshake ---------------------------------------------------------------------------
-    def matched(self) -> bool:
-        """Every publisher and subscription has matched its expected peers."""
+    def unmatched(self) -> list[str]:
+        """The endpoints that have not yet matched their expected peers."""
+        out = []
         for name, n in self.expected_subscribers.items():
             p = self._publishers_by_topic.get(name)
-            if p is not None and p.get_subscription_count() < n:
-                return False
+            if p is not None and (c := p.get_subscription_count()) < n:
+                out.append(f"{name} subscribers {c}/{n}")
         for name, n in self.expected_publishers.items():
             s = self._subscriptions_by_topic.get(name)
-            if s is not None and s.get_publisher_count() < n:
-                return False
-        return True
+            if s is not None and (c := s.get_publisher_count()) < n:
+                out.append(f"{name} publishers {c}/{n}")
+        return out
 
     def _check_ready(self) -> None:
-        if self.ready or not self.matched():
+        if self.ready:
+            return
+        missing = self.unmatched()
+        if missing:
+            now = time.monotonic()
+            if now - self._waiting_since > 5.0:
+                self._waiting_since = now
+                self.get_logger().info("waiting for discovery: " + ", ".join(missing))
             return
         self.ready = True
         self._ready_timer.cancel()

@@ -1,0 +1,74 @@
+"""Benchmark: a 25-Mach x 8-altitude DT / V/V_c / CCT map (200 combat cycles).
+
+Flies the map once as one batch (the batch core) and once aircraft by aircraft, in the same
+run, and prints both times and their ratio. Goals (issue 3): at least 20x from batching
+and under 5 s for the batch on a 2-core machine. A benchmark, not a test.
+
+The one-at-a-time pass takes minutes, so by default it flies an evenly spread sample of
+the grid and scales its mean time to 200 (printed as such); ``--full`` flies all 200.
+Both passes reduce every run with compute_maneuver_metrics, and the sampled single runs are
+checked against their batch members (DT, V/V_c, CCT identical to 1e-9).
+
+Run: ``tools/env.sh python benchmarks/bench_maps.py [--full] [--sample N]``.
+"""
+
+from __future__ import annotations
+
+import argparse
+import math
+import os
+import time
+
+import numpy as np
+from agility_metrics.maneuver_metrics import compute_maneuver_metrics, metric_context
+from agility_sim.aircraft import load_aircraft
+from agility_sim.maneuvers import build_maneuver, fly
+
+MACHS = np.linspace(0.3, 0.9, 25)
+ALTS_FT = np.linspace(0.0, 35000.0, 8)
+KEYS = ("dt_m_s", "v_over_vc", "combat_cycle_time_s")
+
+
+def reduce(ac, man, h) -> tuple[float, ...]:
+    m = compute_maneuver_metrics(man.name, h, None, metric_context(ac, man.name, h, man.params))
+    return tuple(m[k].value for k in KEYS)
+
+
+def main() -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--full", action="store_true", help="fly all 200 one at a time")
+    ap.add_argument("--sample", type=int, default=16, help="single runs to time (default 16)")
+    args = ap.parse_args()
+    ac = load_aircraft("f99a")
+    man = build_maneuver("combat_cycle", {"max_time_s": 60.0})
+    mm, aa = np.meshgrid(MACHS, ALTS_FT)
+    mach, alt = mm.ravel(), aa.ravel()
+    n = mach.size
+
+    t0 = time.perf_counter()
+    run = fly(man, ac, mach=mach, altitude_ft=alt)
+    t_fly = time.perf_counter() - t0
+    batch = [reduce(ac, man, run.single(i)) for i in range(n)]
+    t_batch = time.perf_counter() - t0
+    steps = run.history["time_s"].shape[0]
+
+    idx = np.arange(n) if args.full else np.unique(np.linspace(0, n - 1, args.sample).astype(int))
+    t0 = time.perf_counter()
+    for i in idx:
+        one = reduce(ac, man, fly(man, ac, mach=float(mach[i]), altitude_ft=float(alt[i])).single())
+        for a, b in zip(one, batch[i], strict=True):
+            assert (math.isnan(a) and math.isnan(b)) or math.isclose(a, b, rel_tol=1e-9), (i, a, b)
+    t_single = (time.perf_counter() - t0) * n / idx.size
+
+    valid = sum(all(math.isfinite(v) for v in row) for row in batch)
+    print(f"map: {MACHS.size} Mach x {ALTS_FT.size} altitudes = {n} combat cycles "
+          f"({valid} with DT, V/Vc and CCT), {steps} steps of the longest, {os.cpu_count()} cores")
+    print(f"batched:       {t_batch:7.2f} s  (fly {t_fly:.2f} s + metrics {t_batch - t_fly:.2f} s)")
+    label = "all 200" if args.full else f"{idx.size} flown, scaled to {n}"
+    print(f"one at a time: {t_single:7.2f} s  ({label})")
+    print(f"ratio:         {t_single / t_batch:7.1f} x   (goals: >= 20 x, batch < 5 s)")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
