@@ -55,7 +55,8 @@ def main() -> int:
     idx = np.arange(n) if args.full else np.unique(np.linspace(0, n - 1, args.sample).astype(int))
     t0 = time.perf_counter()
     for i in idx:
-        one = reduce(ac, man, fly(man, ac, mach=float(mach[i]), altitude_ft=float(alt[i])).single())
+        single = fly(man, ac, mach=float(mach[i]), altitude_ft=float(alt[i]))
+        one = reduce(ac, man, single.single())
         for a, b in zip(one, batch[i], strict=True):
             assert (math.isnan(a) and math.isnan(b)) or math.isclose(a, b, rel_tol=1e-9), (i, a, b)
     t_single = (time.perf_counter() - t0) * n / idx.size
@@ -63,7 +64,8 @@ def main() -> int:
     valid = sum(all(math.isfinite(v) for v in row) for row in batch)
     print(f"map: {MACHS.size} Mach x {ALTS_FT.size} altitudes = {n} combat cycles "
           f"({valid} with DT, V/Vc and CCT), {steps} steps of the longest, {os.cpu_count()} cores")
-    print(f"batched:       {t_batch:7.2f} s  (fly {t_fly:.2f} s + metrics {t_batch - t_fly:.2f} s)")
+    print(f"batched:       {t_batch:7.2f} s  (fly {t_fly:.2f} s + metrics "
+          f"{t_batch - t_fly:.2f} s)")
     label = "all 200" if args.full else f"{idx.size} flown, scaled to {n}"
     print(f"one at a time: {t_single:7.2f} s  ({label})")
     print(f"ratio:         {t_single / t_batch:7.1f} x   (goals: >= 20 x, batch < 5 s)")

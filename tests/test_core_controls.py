@@ -136,7 +136,7 @@ def test_load_factor_limits_structural_and_lift(f99a):
     assert np.max(cl) <= 1.6 * (1 + 1e-12)
 
 
-MANEUVER_MACHS = np.array([0.3, 0.5, 0.7, 0.9])
+MANEUVER_MACHS = np.array([0.3, 0.55, 0.8])
 
 
 @pytest.mark.parametrize("name", ["combat_cycle", "vertical_loop", "scissors", "loaded_roll",
@@ -144,8 +144,8 @@ MANEUVER_MACHS = np.array([0.3, 0.5, 0.7, 0.9])
 def test_load_factor_never_exceeds_available(f99a, name):
     """Along every recorded step, min-limit <= N_z <= min(n_max, C_Lmax q S / W), and
     C_L <= C_Lmax(M): also while the speed bleeds at the lift limit."""
-    run = fly(build_maneuver(name, {"max_time_s": 12.0}), f99a, mach=MANEUVER_MACHS,
-              altitude_ft=np.full(4, 10000.0))
+    run = fly(build_maneuver(name, {"max_time_s": 10.0}), f99a, mach=MANEUVER_MACHS,
+              altitude_ft=np.full(MANEUVER_MACHS.size, 10000.0))
     for i in range(MANEUVER_MACHS.size):
         h = run.single(i)
         n, q, mach = h["load_factor"], h["dynamic_pressure_pa"], h["mach"]

@@ -111,14 +111,18 @@ def test_energy_rate_equals_specific_excess_power(f99a, name):
     _trapezoid_check(h, f99a.load_factor_max)
 
 
-TRIM_MACHS = np.array([0.3, 0.5, 0.9, 1.5])
+# Trimmable conditions: with the F-99A's idle thrust (fitted to Tables 10-12) its idle P_s
+# at 1 g is positive between about M 0.3 and 0.9 at 10,000 ft, so level flight there needs
+# the speed brake; these four need a power level between idle and max A/B.
+TRIM_ALT_M = np.array([3048.0, 3048.0, 9000.0, 9000.0])
+TRIM_MACHS = np.array([1.0, 1.5, 0.45, 2.0])
 
 
 def test_trim_level_is_an_equilibrium(no_fuel):
-    """Trimmed at four Machs (one batch): T cos(alpha) = D, L + T sin(alpha) = W; then
+    """Trimmed at four conditions (one batch): T cos(alpha) = D, L + T sin(alpha) = W; then
     30 s with commands that hold the inputs keep V, h and gamma."""
     sim = Simulation(no_fuel)
-    state = sim.trim_level(sim.initial_state(np.full(4, ALT_M), TRIM_MACHS))
+    state = sim.trim_level(sim.initial_state(TRIM_ALT_M, TRIM_MACHS))
     out = sim.outputs(state)
     w, alpha = out.weight_n, out.angle_of_attack_rad
     np.testing.assert_allclose(out.thrust_n * np.cos(alpha) - out.drag_n, 0.0, atol=1e-6 * w[0])
@@ -130,7 +134,7 @@ def test_trim_level_is_an_equilibrium(no_fuel):
         state = sim.step(state, cmd)
     np.testing.assert_allclose(state.time_s, 30.0, rtol=1e-12)
     np.testing.assert_allclose(state.true_airspeed_mps, v0, rtol=0, atol=1e-6)
-    np.testing.assert_allclose(state.altitude_m, ALT_M, rtol=0, atol=1e-6)
+    np.testing.assert_allclose(state.altitude_m, TRIM_ALT_M, rtol=0, atol=1e-6)
     np.testing.assert_allclose(state.flight_path_angle_rad, 0.0, rtol=0, atol=1e-9)
     assert np.all(state.heading_rad == 0.0) and np.all(state.east_m == 0.0)
     np.testing.assert_allclose(state.north_m, 30.0 * v0, rtol=1e-9)
@@ -139,14 +143,15 @@ def test_trim_level_is_an_equilibrium(no_fuel):
 def test_trim_level_holds_while_burning_fuel(f99a):
     """With fuel flow the aircraft gets lighter; with N_z held it drifts only slowly."""
     sim = Simulation(f99a)
-    state = sim.trim_level(sim.initial_state(np.full(4, ALT_M), TRIM_MACHS))
+    state = sim.trim_level(sim.initial_state(TRIM_ALT_M, TRIM_MACHS))
+    assert np.all((state.throttle > 0.0) & (state.throttle < 1.0))
     v0, w0 = state.true_airspeed_mps.copy(), state.weight_n.copy()
     cmd = sim.hold_commands(state)
     dv = dh = dg = 0.0
-    for _ in range(3000):
+    for _ in range(1000):  # 10 s
         state = sim.step(state, cmd)
         dv = max(dv, float(np.max(np.abs(state.true_airspeed_mps - v0))))
-        dh = max(dh, float(np.max(np.abs(state.altitude_m - ALT_M))))
+        dh = max(dh, float(np.max(np.abs(state.altitude_m - TRIM_ALT_M))))
         dg = max(dg, float(np.max(np.abs(state.flight_path_angle_rad))))
     assert np.all(state.weight_n < w0)
-    assert dv < 0.1 and dh < 0.1 and dg < 5e-5
+    assert dv < 0.05 and dh < 0.05 and dg < 5e-5

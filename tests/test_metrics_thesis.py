@@ -228,6 +228,10 @@ def test_dt_table_16(cycles):
     _check(cycles, 0.8, "dt_m_s", 0, 0.10, 1 / FT)
 
 
+def test_inverse_dt_table_19(cycles):
+    _check(cycles, 0.8, "inverse_dt_per_m_s", 3, 0.15, FT)
+
+
 @pytest.mark.xfail(strict=True, reason=_TURN_GAP)
 @pytest.mark.parametrize("mach", MACHS)
 def test_v_over_vc_tables_14_to_16(cycles, mach):

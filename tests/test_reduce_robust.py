@@ -36,8 +36,25 @@ def _values(tp) -> dict[str, float]:
 
 
 def _cli(*args: str, timeout: float = 120.0) -> subprocess.CompletedProcess:
+    """The real command line, in its own process."""
     return subprocess.run([str(AGILITY), "reduce", *args], capture_output=True, text=True,
                           timeout=timeout)
+
+
+@pytest.fixture
+def cli(capsys):
+    """The command line in this process (the same main() and error handling, faster)."""
+    from agility_metrics.cli.main import main
+
+    def run(*args: str) -> subprocess.CompletedProcess:
+        try:
+            code = main(["reduce", *args])
+        except SystemExit as exc:
+            code = exc.code
+        out = capsys.readouterr()
+        return subprocess.CompletedProcess(args, code, out.out, out.err)
+
+    return run
 
 
 def _one_line_error(r: subprocess.CompletedProcess) -> None:
@@ -70,7 +87,7 @@ def test_writer_killed_mid_run(runs, tmp_path):
     kinds = [tp.point.maneuver for tp in inp.test_points]
     assert kinds[:2] == ["combat_cycle", "loaded_roll"]  # the maneuvers fully on disk
     r = _cli(str(bag))
-    assert r.returncode == 0 and "Traceback" not in r.stderr
+    assert r.returncode == 0 and "Traceback" not in r.stderr, r.stderr
 
 
 @pytest.mark.parametrize("fraction", [0.35, 0.7, 0.97])
@@ -90,11 +107,11 @@ def test_truncated_file_keeps_what_came_before(runs, clean, tmp_path, fraction):
         assert _values(first) == _values(clean.test_points[0])
 
 
-def test_header_only_bag_is_a_one_line_error(tmp_path, runs):
+def test_header_only_bag_is_a_one_line_error(tmp_path, runs, cli):
     bag = synth.write_project_bag(tmp_path / "bag", runs)
     mcap = next(bag.glob("*.mcap"))
     mcap.write_bytes(mcap.read_bytes()[:200])
-    r = _cli(str(bag))
+    r = cli(str(bag))
     _one_line_error(r)
     assert "nothing readable" in r.stderr or "no usable" in r.stderr or "no mapped" in r.stderr
 
@@ -150,7 +167,7 @@ def test_low_sample_rate_is_flagged(tmp_path):
 
 
 # ---- unknown types ----------------------------------------------------------------------
-def test_unknown_state_type_is_a_one_line_error(tmp_path, runs):
+def test_unknown_state_type_is_a_one_line_error(tmp_path, runs, cli):
     from rosbags.rosbag2 import StoragePlugin, Writer
 
     bag = tmp_path / "unknown"
@@ -159,7 +176,7 @@ def test_unknown_state_type_is_a_one_line_error(tmp_path, runs):
                              rihs01="RIHS01_" + "0" * 64)
         for k in range(50):
             w.write(c, k * 10_000_000, b"\x00\x01\x00\x00" + bytes(64))
-    r = _cli(str(bag))
+    r = cli(str(bag))
     _one_line_error(r)
     assert "unknown type" in r.stderr or "no mapped" in r.stderr or "no " in r.stderr
 
@@ -177,27 +194,33 @@ NOT_BAGS = {
 
 
 @pytest.mark.parametrize("name", sorted(NOT_BAGS))
-def test_not_a_bag_is_a_one_line_error(tmp_path, name):
+def test_not_a_bag_is_a_one_line_error(tmp_path, name, cli):
     p = tmp_path / name
     p.write_bytes(NOT_BAGS[name])
     with pytest.raises(UnreadableError):
         reduce_inputs([p])
+    _one_line_error(cli(str(p)))
+
+
+def test_not_a_bag_through_the_real_command_line(tmp_path):
+    p = tmp_path / "random.bin"
+    p.write_bytes(NOT_BAGS["random.bin"])
     _one_line_error(_cli(str(p)))
 
 
-def test_missing_path_and_empty_directory(tmp_path):
-    _one_line_error(_cli(str(tmp_path / "nope")))
+def test_missing_path_and_empty_directory(tmp_path, cli):
+    _one_line_error(cli(str(tmp_path / "nope")))
     (tmp_path / "empty").mkdir()
-    _one_line_error(_cli(str(tmp_path / "empty")))
+    _one_line_error(cli(str(tmp_path / "empty")))
 
 
-def test_bad_channel_map_is_a_one_line_error(tmp_path):
+def test_bad_channel_map_is_a_one_line_error(tmp_path, cli):
     m = tmp_path / "map.yaml"
     m.write_text("channels: {altitude: {column: A}}\n")
     csv = synth.write_project_csv(tmp_path / "a.csv", synth.flight("loaded_roll")[0])
-    _one_line_error(_cli(str(csv), "--channels", str(m)))
+    _one_line_error(cli(str(csv), "--channels", str(m)))
     m.write_text("channels: [unclosed\n")
-    _one_line_error(_cli(str(csv), "--channels", str(m)))
+    _one_line_error(cli(str(csv), "--channels", str(m)))
 
 
 def test_one_bad_input_among_good_ones(tmp_path):

@@ -27,7 +27,6 @@ component is not counted; see agility_sim.aerodynamics).
 
 from __future__ import annotations
 
-import functools
 import math
 from typing import NamedTuple
 
@@ -35,7 +34,7 @@ import numpy as np
 from agility_sim import propulsion
 from agility_sim.aircraft import Aircraft
 from agility_sim.atmosphere import atmosphere
-from agility_sim.units import KT_MPS, TO_SI
+from agility_sim.units import KT_MPS
 
 from agility_metrics.metrics import eidetics, herbst
 from agility_metrics.point import (
@@ -164,22 +163,6 @@ def torsional_agility_point(ac: Aircraft, altitude_m, mach, sustained: bool = Fa
 
 
 # ---- axial agility ----------------------------------------------------------------------
-@functools.lru_cache(maxsize=32)
-def _ps_transition_from_text(text: str) -> float | None:
-    import yaml
-
-    try:
-        node = (yaml.safe_load(text) or {}).get("controls", {}).get("ps_transition_time")
-    except (yaml.YAMLError, AttributeError):
-        return None
-    if not isinstance(node, dict) or node.get("units") not in TO_SI:
-        return None
-    value = node.get("value")
-    if isinstance(value, bool) or not isinstance(value, (int, float)) or not value > 0:
-        return None
-    return float(value) * TO_SI[node["units"]]
-
-
 def ps_transition_time_s(ac: Aircraft) -> float:
     """Time to change P_s states, max A/B to idle (the thesis's Fig. 21) [s].
 
@@ -187,10 +170,7 @@ def ps_transition_time_s(ac: Aircraft) -> float:
     time. (The simulator's engine spools at ``spool_time`` both ways; this time is the
     model input of the point AA, as the thesis's Tables 10-12 used it.)
     """
-    found = getattr(ac, "ps_transition_time_s", None)
-    if found is None:
-        found = _ps_transition_from_text(ac.text) if ac.text else None
-    return float(found) if found is not None else float(ac.spool_time_s)
+    return float(ac.ps_transition_time_s)
 
 
 class AxialAgility(NamedTuple):

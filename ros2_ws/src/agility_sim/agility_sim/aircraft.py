@@ -49,6 +49,9 @@ class Aircraft:
     g_onset_max_per_s: float
     spool_time_s: float  #: idle to max A/B (and back) at the power-rate limit [s]
     speedbrake_time_s: float  #: stowed to full travel [s]
+    #: Time to change P_s states, max A/B to idle, as a model input of the point axial
+    #: agility (the thesis's Fig. 21) [s]; optional in the file, default the spool time.
+    ps_transition_time_s: float
 
     def aero_coefficients(self, mach) -> tuple[np.ndarray, np.ndarray]:
         """(k, *shape) array of AERO_FIELDS at ``mach``, and the clamped mask."""
@@ -225,6 +228,9 @@ def parse_aircraft(data: object, source: str, text: str = "") -> Aircraft:
         g_onset_max_per_s=r.quantity("controls.g_onset_max", 1e-3, 1000.0),
         spool_time_s=r.quantity("controls.spool_time", 1e-3, 100.0),
         speedbrake_time_s=r.quantity("controls.speedbrake_time", 1e-3, 100.0),
+        ps_transition_time_s=(r.quantity("controls.ps_transition_time", 1e-3, 100.0)
+                              if "ps_transition_time" in (data.get("controls") or {})
+                              else r.quantity("controls.spool_time", 1e-3, 100.0)),
     )
     idle, mil, mx = thrust
     if np.any(idle > mil):

@@ -30,6 +30,9 @@ def register(sub) -> None:
     p.add_argument("--reduced", action="store_true",
                    help="the +-5 %% / +-25 %% matrix only (quick check)")
     p.add_argument("--trajectories", default="1,2,3", help="subset, e.g. 1,3 (default 1,2,3)")
+    p.add_argument("--runs", metavar="PATTERNS",
+                   help="only the runs whose ids match these comma-separated shell patterns, "
+                        "e.g. 't3-*,m3-baseline' (ids: t<traj>-<mode><level>, m<traj>-...)")
     p.add_argument("--no-metrics", action="store_true",
                    help="skip the metrics runs (trajectory tables only)")
     p.add_argument("--no-report", action="store_true", help="fly and record only")
@@ -61,6 +64,13 @@ def run(args) -> int:
     w0_lb = ac.weight_n / LBF_N
     specs = (reduced_matrix(w0_lb, trajs, not args.no_metrics) if args.reduced
              else build_matrix(w0_lb, trajectories=trajs, metrics=not args.no_metrics))
+    if args.runs:
+        import fnmatch
+
+        pats = [x.strip() for x in args.runs.split(",") if x.strip()]
+        specs = [s for s in specs if any(fnmatch.fnmatchcase(s.run_id, p) for p in pats)]
+        if not specs:
+            raise AgilityError(f"--runs {args.runs!r}: matches no run of the matrix")
     out = Path(args.out)
     bags = Path(args.bags) if args.bags else out / "bags"
     try:

@@ -64,6 +64,20 @@ TOPOLOGY: dict[tuple[str, str], tuple[tuple[str, ...], tuple[str, ...]]] = {
 }
 LAUNCHER_SUBS = (EVENT.name, METRICS.name)
 
+#: Fast DDS profile for the graph's processes: reliable writers send a heartbeat every
+#: 50 ms (default 3 s), so acknowledgements are prompt: a node's flush at shutdown and the
+#: player's flow control wait tens of milliseconds, not seconds. QoS policies still come
+#: from the code (agility_sim.nodes.qos).
+FASTDDS_PROFILE = """<?xml version="1.0" encoding="UTF-8" ?>
+<profiles xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
+  <data_writer profile_name="agility_writer" is_default_profile="true">
+    <times>
+      <heartbeatPeriod><sec>0</sec><nanosec>50000000</nanosec></heartbeatPeriod>
+    </times>
+  </data_writer>
+</profiles>
+"""
+
 
 def executable(package: str, name: str) -> Path:
     """The installed executable, found through the ament index as ``ros2 run`` does."""
@@ -209,7 +223,11 @@ class Graph:
         log = self.log_dir / f"{spec.name}.log"
         cmd = [str(executable(spec.package, spec.executable)), "--ros-args",
                "-r", f"__node:={spec.name}", "--params-file", str(params)]
-        env = dict(os.environ, PYTHONUNBUFFERED="1", RCUTILS_COLORIZED_OUTPUT="0")
+        profile = self.log_dir / "fastdds_profile.xml"
+        if not profile.exists():
+            profile.write_text(FASTDDS_PROFILE)
+        env = dict(os.environ, PYTHONUNBUFFERED="1", RCUTILS_COLORIZED_OUTPUT="0",
+                   FASTRTPS_DEFAULT_PROFILES_FILE=str(profile))
         with log.open("a") as f:
             popen = subprocess.Popen(cmd, stdout=f, stderr=subprocess.STDOUT, env=env,
                                      stdin=subprocess.DEVNULL, start_new_session=True)

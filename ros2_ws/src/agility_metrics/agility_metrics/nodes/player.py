@@ -3,7 +3,8 @@
 Messages are published still serialized, in recorded order. Timing is the recorded one
 (receive times) scaled by ``rate`` (2.0 = twice as fast), or with ``rate`` 0 as fast as the
 subscribers take it: reliable, deep histories, and a wait for every subscriber's
-acknowledgement every ``ack_every`` messages. The run is replayed maneuver by maneuver:
+acknowledgement every ``ack_every`` messages and at the end of each maneuver (the launcher
+releases the next maneuver only once the metric nodes have published the previous one's). The run is replayed maneuver by maneuver:
 with ``wait_for_go`` the player starts maneuver i only when the launcher releases it. The
 latched run description is published first. ``skip_topics`` are not replayed (the
 launcher skips the recorded metrics, which the metric nodes recompute).
@@ -115,11 +116,8 @@ class Player(GraphNode):
 
     def wait_acked(self) -> None:
         for name, p in self.pubs.items():
-            t = time.monotonic()
-            ok = p.wait_for_all_acked(Duration(seconds=5))
-            if not ok or time.monotonic() - t > 0.5:
-                self.get_logger().warning(f"{name}: acknowledgements took "
-                                          f"{time.monotonic() - t:.2f} s (ok={ok})")
+            if not p.wait_for_all_acked(Duration(seconds=10)):
+                self.get_logger().warning(f"{name}: not every subscriber acknowledged in 10 s")
 
 
 def main(args: list[str] | None = None) -> int:

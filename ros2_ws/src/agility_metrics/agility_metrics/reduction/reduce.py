@@ -11,6 +11,7 @@ no input is readable does :func:`reduce_inputs` raise (one line, exit code 2 in 
 from __future__ import annotations
 
 import math
+import warnings
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -158,7 +159,9 @@ def reduce_input(path: str | Path, options: ReduceOptions) -> InputResult:
     """Reduce one input; errors become ``error`` (never raised)."""
     res = InputResult(str(path))
     try:
-        _reduce_into(res, options)
+        with np.errstate(all="ignore"), warnings.catch_warnings():
+            warnings.simplefilter("ignore")  # damaged data overflows; results say so
+            _reduce_into(res, options)
     except ReductionError as exc:
         res.error = str(exc)
     except Exception as exc:  # noqa: BLE001 - never a traceback for one bad input

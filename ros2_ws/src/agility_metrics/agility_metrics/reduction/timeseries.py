@@ -136,6 +136,7 @@ def assemble(series: dict[str, Series], required: list[str], q: Quality,
         t1 = min(series[k].t[-1] for k in req)
         if not (t1 > t0):
             return {}
+        dtm = _grid_step(dtm, t1 - t0, tm.size)
         n = int(np.floor((t1 - t0) / dtm + 1e-6)) + 1
         grid = t0 + dtm * np.arange(n)
         out = {TIME: grid}
@@ -152,6 +153,12 @@ def assemble(series: dict[str, Series], required: list[str], q: Quality,
     return out
 
 
+def _grid_step(dt: float, span: float, samples: int) -> float:
+    """The grid step: the median step, but never more than 4 grid points per sample."""
+    return max(dt, span / (4.0 * max(samples, 2))) if np.isfinite(dt) and dt > 0 else \
+        span / (4.0 * max(samples, 2))
+
+
 def is_uniform(t: np.ndarray) -> bool:
     """Equally spaced within half a step (jitter allowed, no gaps)."""
     d = np.diff(t)
@@ -166,7 +173,7 @@ def make_uniform(h: dict[str, np.ndarray]) -> bool:
     t = h[TIME]
     if t.size < 3 or is_uniform(t):
         return False
-    dt = _median_dt(t)
+    dt = _grid_step(_median_dt(t), float(t[-1] - t[0]), t.size)
     n = int(np.floor((t[-1] - t[0]) / dt + 1e-6)) + 1
     grid = t[0] + dt * np.arange(n)
     for k, v in list(h.items()):

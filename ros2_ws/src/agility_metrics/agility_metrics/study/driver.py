@@ -21,8 +21,19 @@ from pathlib import Path
 from agility_metrics.study.matrix import RunSpec
 from agility_metrics.study.records import RunRecord, is_finished, write_record
 
-#: ROS domain ids given to graph workers: base + worker slot (0..232 are valid ids)
-DOMAIN_BASE = 120
+#: ROS domain ids for graph workers: 1..101 (higher ids collide with Linux's ephemeral
+#: ports under Fast DDS, and discovery then fails)
+DOMAIN_RANGE = range(1, 102)
+
+
+def worker_domains(jobs: int, seed: int | None = None) -> list[int]:
+    """Distinct domains for ``jobs`` graph workers, never the caller's own; drawn at random
+    (seeded by the process id) so that concurrent studies are unlikely to meet."""
+    import random
+
+    own = os.environ.get("ROS_DOMAIN_ID", "0")
+    pool = [d for d in DOMAIN_RANGE if str(d) != own]
+    return random.Random(os.getpid() if seed is None else seed).sample(pool, min(jobs, len(pool)))
 
 
 @dataclass(frozen=True)
@@ -91,9 +102,10 @@ def headless_worker(specs: Sequence[RunSpec], aircraft_name: str, bags: str, dt_
 
 
 def graph_worker(spec: RunSpec, aircraft_name: str, bags: str, dt_s: float,
-                 slot: int) -> list[Outcome]:
-    """Fly one run through the node graph in this process's own ROS domain."""
-    os.environ["ROS_DOMAIN_ID"] = str(DOMAIN_BASE + slot)
+                 domain: int) -> list[Outcome]:
+    """Fly one run through the node graph in the ROS domain ``domain`` (this worker's)."""
+    saved = {k: os.environ.get(k) for k in ("ROS_DOMAIN_ID", "ROS_AUTOMATIC_DISCOVERY_RANGE")}
+    os.environ["ROS_DOMAIN_ID"] = str(domain)
     os.environ.setdefault("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
     from agility_metrics.study import graphrun
 
@@ -101,6 +113,12 @@ def graph_worker(spec: RunSpec, aircraft_name: str, bags: str, dt_s: float,
         rec = graphrun.fly_spec(spec, aircraft_name, Path(bags), dt_s)
     except Exception as exc:  # noqa: BLE001
         rec = _failed(spec, aircraft_name, "graph", f"{type(exc).__name__}: {exc}")
+    finally:
+        for k, v in saved.items():
+            if v is None:
+                os.environ.pop(k, None)
+            else:
+                os.environ[k] = v
     write_record(bags, rec)
     return [Outcome(spec.run_id, rec.status, rec.reason, rec.wall_s)]
 
@@ -133,9 +151,10 @@ def run_matrix(specs: Sequence[RunSpec], bags: str | Path, aircraft: str = "f99a
         tasks = [(graph_worker, (s, aircraft, bags, dt_s)) for s in todo]
     if not tasks:
         return outcomes
+    domains = worker_domains(jobs)
     if jobs == 1:
         for fn, args in tasks:
-            extra = (0,) if fn is graph_worker else ()
+            extra = (domains[0],) if fn is graph_worker else ()
             for o in _guard(fn, args + extra, _runs_of(fn, args)):
                 outcomes.append(o)
                 if progress:
@@ -150,7 +169,7 @@ def run_matrix(specs: Sequence[RunSpec], bags: str | Path, aircraft: str = "f99a
             while queue and free:
                 fn, args = queue.pop(0)
                 slot = free.pop(0)
-                extra = (slot,) if fn is graph_worker else ()
+                extra = (domains[slot],) if fn is graph_worker else ()
                 fut = pool.submit(fn, *args, *extra)
                 fut.slot = slot  # type: ignore[attr-defined]
                 pending[fut] = _runs_of(fn, args)

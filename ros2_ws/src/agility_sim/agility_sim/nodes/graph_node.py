@@ -149,12 +149,17 @@ class GraphNode(Node):
         """Called when the node fails with an exception (the recorder closes its bag)."""
 
     def flush(self, timeout_s: float = 2.0) -> None:
-        """Wait until every reliable subscriber has acknowledged what was published."""
+        """Wait (at most ``timeout_s`` in all) until every reliable subscriber has
+        acknowledged what this node published, so nothing is lost when it exits."""
         from rclpy.duration import Duration
 
+        deadline = time.monotonic() + timeout_s
         for p in self._publishers_by_topic.values():
+            left = deadline - time.monotonic()
+            if left <= 0:
+                break
             try:
-                p.wait_for_all_acked(Duration(nanoseconds=int(timeout_s * 1e9)))
+                p.wait_for_all_acked(Duration(nanoseconds=int(left * 1e9)))
             except Exception:  # noqa: BLE001 - best effort at shutdown
                 pass
 

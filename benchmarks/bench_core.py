@@ -1,0 +1,172 @@
+"""Benchmark: batch throughput of the point-mass core against JSBSim's F-16 (not a test).
+
+Measures, in one run on this machine:
+
+* ``Simulation.step`` in trajectory-steps per second (aircraft x steps / wall time) for
+  batches of 1, 100 and 10,000 F-99As under combat-cycle-like commands: a maximum-g
+  (lift- then n_max-limited) turn at full afterburner, with a roll reversal every 2 s,
+  from a spread of Machs (0.3-0.9) and altitudes (1-9 km);
+* the whole headless maneuver pipeline, ``fly(combat_cycle)`` (pilot laws, triggers,
+  outputs every step), for 1 and 1,000 aircraft;
+* JSBSim's F-16 (the ``jsbsim`` wheel), trimmed at M 0.6 and 10,000 ft and stepped from
+  Python with ``run()``;
+
+and prints the ratio of the 10,000-aircraft batch to JSBSim (the goal is >= 100).
+
+Run: ``make bench`` or ``tools/env.sh python benchmarks/bench_core.py [--quick] [--profile]``.
+Timings take the best of a few repeats; other load on the machine lowers every number.
+"""
+
+from __future__ import annotations
+
+import argparse
+import cProfile
+import io
+import math
+import platform
+import pstats
+import sys
+import time
+
+import numpy as np
+from agility_sim.aircraft import load_aircraft
+from agility_sim.maneuvers import build_maneuver, fly
+from agility_sim.sim import Simulation
+from agility_sim.state import make_commands
+
+GOAL_RATIO = 100.0
+
+
+def _best(func, repeats: int) -> float:
+    """Best wall time of ``repeats`` calls of ``func`` [s]."""
+    best = math.inf
+    for _ in range(repeats):
+        t0 = time.perf_counter()
+        func()
+        best = min(best, time.perf_counter() - t0)
+    return best
+
+
+class CombatBatch:
+    """N F-99As flying a max-g turn at max A/B with a roll reversal every 2 s."""
+
+    def __init__(self, n: int, seed: int = 1991) -> None:
+        rng = np.random.default_rng(seed)
+        self.sim = Simulation(load_aircraft("f99a"))
+        self.state0 = self.sim.initial_state(rng.uniform(1000.0, 9000.0, n),
+                                             rng.uniform(0.3, 0.9, n), load_factor=1.0)
+        bank = math.radians(75.0)
+        self.cmds = [make_commands((n,), roll_value=s * bank, normal_value=9.0, power_value=1.0)
+                     for s in (1.0, -1.0)]
+
+    def run(self, steps: int) -> None:
+        sim, state, cmds = self.sim, self.state0, self.cmds
+        for k in range(steps):
+            state = sim.step(state, cmds[(k // 200) % 2])
+        self.final = state
+
+
+def bench_steps(n: int, steps: int, repeats: int) -> float:
+    batch = CombatBatch(n)
+    batch.run(2)  # warm up
+    return n * steps / _best(lambda: batch.run(steps), repeats)
+
+
+def bench_fly(n: int, repeats: int) -> tuple[float, int]:
+    ac = load_aircraft("f99a")
+    man = build_maneuver("combat_cycle")
+    rng = np.random.default_rng(7)
+    mach = 0.4 if n == 1 else rng.uniform(0.35, 0.6, n)
+    alt = 10000.0 if n == 1 else rng.uniform(5000.0, 20000.0, n)
+    holder = {}
+
+    def go():
+        holder["run"] = fly(man, ac, mach=mach, altitude_ft=alt)
+
+    t = _best(go, repeats)
+    steps = int(np.sum(np.asarray(holder["run"].end_step)))  # trajectory steps flown
+    return steps / t, steps
+
+
+def bench_jsbsim(steps: int, repeats: int) -> float | None:
+    try:
+        import jsbsim
+    except ImportError:
+        return None
+    fdm = jsbsim.FGFDMExec(jsbsim.get_default_root_dir())
+    fdm.set_debug_level(0)
+    fdm.load_model("f16")
+    fdm["ic/h-sl-ft"] = 10000.0
+    fdm["ic/mach"] = 0.6
+    fdm["ic/gamma-deg"] = 0.0
+    fdm["ic/psi-true-deg"] = 0.0
+    fdm.run_ic()
+    fdm["propulsion/set-running"] = -1
+    fdm["simulation/do_simple_trim"] = 1  # full trim, straight and level
+    for _ in range(100):
+        fdm.run()
+    run = fdm.run
+
+    def go():
+        for _ in range(steps):
+            run()
+
+    rate = steps / _best(go, repeats)
+    mach = fdm["velocities/mach"]
+    if not 0.55 < mach < 0.65:
+        print(f"warning: JSBSim F-16 drifted to M {mach:.3f}", file=sys.stderr)
+    return rate
+
+
+def profile_batch(n: int, steps: int) -> str:
+    batch = CombatBatch(n)
+    batch.run(2)
+    prof = cProfile.Profile()
+    prof.enable()
+    batch.run(steps)
+    prof.disable()
+    out = io.StringIO()
+    pstats.Stats(prof, stream=out).sort_stats("tottime").print_stats(15)
+    return out.getvalue()
+
+
+def main(argv: list[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--quick", action="store_true", help="fewer steps and repeats")
+    ap.add_argument("--profile", action="store_true",
+                    help="also print a cProfile of the 10,000-aircraft batch")
+    args = ap.parse_args(argv)
+    reps = 2 if args.quick else 3
+    scale = 0.25 if args.quick else 1.0
+
+    print(f"agility core benchmark - Python {platform.python_version()}, numpy "
+          f"{np.__version__}, {platform.machine()}")
+    rows = []
+    for n, steps in ((1, 2000), (100, 1000), (10_000, 100)):
+        rows.append((f"Simulation.step, batch {n:>6,}", bench_steps(n, max(10, int(steps * scale)),
+                                                                   reps)))
+    fly1, _ = bench_fly(1, reps)
+    fly_n, _ = bench_fly(1000 if not args.quick else 200, 1 if args.quick else 2)
+    rows.append(("fly(combat_cycle), 1 aircraft", fly1))
+    rows.append((f"fly(combat_cycle), {1000 if not args.quick else 200:,} aircraft", fly_n))
+    jsb = bench_jsbsim(int(20000 * scale), reps)
+
+    width = max(len(r[0]) for r in rows) + 2
+    print(f"{'':<{width}}{'trajectory-steps/s':>20}{'x JSBSim':>10}")
+    for name, rate in rows:
+        ratio = f"{rate / jsb:10.2f}" if jsb else f"{'-':>10}"
+        print(f"{name:<{width}}{rate:>20,.0f}{ratio}")
+    if jsb is None:
+        print("JSBSim: not installed (pip package 'jsbsim'); no ratio")
+        return 0
+    print(f"{'JSBSim F-16, trimmed M 0.6 / 10,000 ft':<{width}}{jsb:>20,.0f}{1.0:10.2f}")
+    ratio = rows[2][1] / jsb
+    verdict = "meets" if ratio >= GOAL_RATIO else "does not meet"
+    print(f"batch 10,000 / JSBSim = {ratio:.1f}x: {verdict} the goal of {GOAL_RATIO:.0f}x")
+    if args.profile:
+        print(profile_batch(10_000, 20))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
