@@ -20,9 +20,11 @@ Timings take the best of a few repeats; other load on the machine lowers every n
 from __future__ import annotations
 
 import argparse
+import contextlib
 import cProfile
 import io
 import math
+import os
 import platform
 import pstats
 import sys
@@ -52,11 +54,12 @@ class CombatBatch:
 
     def __init__(self, n: int, seed: int = 1991) -> None:
         rng = np.random.default_rng(seed)
+        shape = () if n == 1 else (n,)  # one aircraft is a scalar state, as fly() makes it
         self.sim = Simulation(load_aircraft("f99a"))
-        self.state0 = self.sim.initial_state(rng.uniform(1000.0, 9000.0, n),
-                                             rng.uniform(0.3, 0.9, n), load_factor=1.0)
+        self.state0 = self.sim.initial_state(rng.uniform(1000.0, 9000.0, shape),
+                                             rng.uniform(0.3, 0.9, shape), load_factor=1.0)
         bank = math.radians(75.0)
-        self.cmds = [make_commands((n,), roll_value=s * bank, normal_value=9.0, power_value=1.0)
+        self.cmds = [make_commands(shape, roll_value=s * bank, normal_value=9.0, power_value=1.0)
                      for s in (1.0, -1.0)]
 
     def run(self, steps: int) -> None:
@@ -88,14 +91,29 @@ def bench_fly(n: int, repeats: int) -> tuple[float, int]:
     return steps / t, steps
 
 
+@contextlib.contextmanager
+def _quiet_stdout():
+    sys.stdout.flush()
+    saved = os.dup(1)
+    devnull = os.open(os.devnull, os.O_WRONLY)
+    try:
+        os.dup2(devnull, 1)
+        yield
+    finally:
+        os.dup2(saved, 1)
+        os.close(devnull)
+        os.close(saved)
+
+
 def bench_jsbsim(steps: int, repeats: int) -> float | None:
     try:
         import jsbsim
     except ImportError:
         return None
-    fdm = jsbsim.FGFDMExec(jsbsim.get_default_root_dir())
-    fdm.set_debug_level(0)
-    fdm.load_model("f16")
+    with _quiet_stdout():  # JSBSim prints a banner from C++
+        fdm = jsbsim.FGFDMExec(jsbsim.get_default_root_dir())
+        fdm.set_debug_level(0)
+        fdm.load_model("f16")
     fdm["ic/h-sl-ft"] = 10000.0
     fdm["ic/mach"] = 0.6
     fdm["ic/gamma-deg"] = 0.0
@@ -140,7 +158,8 @@ def main(argv: list[str] | None = None) -> int:
     scale = 0.25 if args.quick else 1.0
 
     print(f"agility core benchmark - Python {platform.python_version()}, numpy "
-          f"{np.__version__}, {platform.machine()}")
+          f"{np.__version__}, {platform.machine()}, load average "
+          f"{os.getloadavg()[0]:.1f} on {os.cpu_count()} cores")
     rows = []
     for n, steps in ((1, 2000), (100, 1000), (10_000, 100)):
         rows.append((f"Simulation.step, batch {n:>6,}", bench_steps(n, max(10, int(steps * scale)),

@@ -96,3 +96,20 @@ def test_segment_changes_at_different_times(f99a, seconds_per_mach):
     for i, m in enumerate(machs):
         ends = [e.time_s for e in batch.events_of(i) if e.event == EVENT_END]
         assert ends == [pytest.approx(seconds_per_mach * m + 0.3 + 0.05, abs=1e-9)]
+
+
+def test_design_batch_equals_single_runs(f99a):
+    """Parametric batches (studies): per-aircraft design scales in one batch."""
+    from agility_sim.state import Design
+
+    scales = np.array([0.9, 1.0, 1.1])
+    man = build_maneuver("loaded_roll")
+    design = Design(thrust_scale=scales, wing_area_scale=scales[::-1],
+                    roll_rate_scale=np.array([0.5, 1.0, 1.5]))
+    batch = fly(man, f99a, mach=np.full(3, 0.4), altitude_ft=np.full(3, 10000.0),
+                design=design)
+    assert len(set(int(s) for s in batch.end_step)) > 1
+    for i in range(3):
+        one = Design(thrust_scale=float(scales[i]), wing_area_scale=float(scales[::-1][i]),
+                     roll_rate_scale=float(design.roll_rate_scale[i]))
+        _assert_same(batch, i, fly(man, f99a, mach=0.4, altitude_ft=10000.0, design=one))

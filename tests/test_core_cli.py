@@ -102,6 +102,8 @@ AIRCRAFT_CASES = {
                   "aerodynamics.cd0.values", ["NaN", "[0.0, 5.0]"]),
     "unknown_units": (lambda d: _set(d, "configuration.wing_area.units", "acre"),
                       "configuration.wing_area.units", ["acre", "ft2", "m2"]),
+    "units_of_another_kind": (lambda d: _set(d, "propulsion.thrust_max.units", "deg"),
+                              "propulsion.thrust_max.units", ["deg", "force", "lbf", "N"]),
     "table_shape": (lambda d: d["propulsion"]["thrust_max"]["values"].pop(),
                     "propulsion.thrust_max.values", ["shape", "(9, 10)"]),
 }

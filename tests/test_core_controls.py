@@ -97,7 +97,8 @@ def test_g_onset_limit(f99a):
     np.testing.assert_allclose(n[:81], 1.0 + 10.0 * DT * np.arange(81), rtol=1e-12)
     np.testing.assert_allclose(n[80:], 9.0, rtol=1e-12)  # reached at 0.8 s (to rounding)
     assert np.all(n[81:] == 9.0)
-    assert int(up[40].flags) & FLAG_G_ONSET_LIMITED and not int(up[-1].flags) & FLAG_G_ONSET_LIMITED
+    assert int(up[40].flags) & FLAG_G_ONSET_LIMITED
+    assert not int(up[-1].flags) & FLAG_G_ONSET_LIMITED
     down = _fly(sim, up[-1], make_commands(normal_value=-2.0), 120)
     n = _series(down, "load_factor")
     assert np.max(np.abs(np.diff(n))) <= 10.0 * DT * (1 + 1e-12)

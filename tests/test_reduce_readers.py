@@ -89,9 +89,9 @@ def test_complete_and_compressed_mcap(tmp_path):
 
 def test_json_encoded_mcap_channel(tmp_path):
     """Any MCAP, not only ROS: a JSON channel written with the mcap library."""
-    from mcap.writer import Writer
     from agility_metrics.reduction import reduce_inputs
     from agility_metrics.reduction.reduce import ReduceOptions
+    from mcap.writer import Writer
 
     h, _, _ = synth.flight("loaded_roll")
     path = tmp_path / "log.mcap"
@@ -101,8 +101,9 @@ def test_json_encoded_mcap_channel(tmp_path):
         sid = w.register_schema("State", "jsonschema", b"{}")
         cid = w.register_channel("/state", "json", sid)
         for i in range(h["time_s"].size):
-            doc = {"t": float(h["time_s"][i]), "air": {"alt_ft": h["altitude_m"][i] / 0.3048,
-                                                     "tas_kt": h["true_airspeed_mps"][i] / 0.514444},
+            air = {"alt_ft": h["altitude_m"][i] / 0.3048,
+                   "tas_kt": h["true_airspeed_mps"][i] / 0.514444}
+            doc = {"t": float(h["time_s"][i]), "air": air,
                    "att": {"phi": math.degrees(h["bank_angle_rad"][i]),
                            "psi": math.degrees(h["heading_rad"][i])}, "nz": h["load_factor"][i]}
             ns = int(h["time_s"][i] * 1e9)

@@ -67,10 +67,14 @@ def test_card_bag_reduces_to_the_live_metrics(card_bag):
     # exact (bit for bit) where no phase hint is involved
     cc = inp.test_points[0]
     assert all(v["agreement"] == "equal" for v in cc.live.values())
-    assert inp.aircraft == "f99a"
+    assert inp.aircraft == "F-99A (recorded in the bag)"  # from the run description
 
 
-@pytest.mark.parametrize("bag", _reference_bags(), ids=lambda p: p.name)
+_REFS = _reference_bags() or [pytest.param(None, marks=pytest.mark.skip(
+    reason="no bag under bags/reference/ yet (the card bag above stands in for it)"))]
+
+
+@pytest.mark.parametrize("bag", _REFS, ids=lambda p: p.name if p else "none")
 def test_reference_bag_reduces_to_the_live_metrics(bag):
     red = reduce_inputs([bag])
     inp = red.inputs[0]

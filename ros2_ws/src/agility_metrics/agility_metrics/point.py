@@ -57,7 +57,8 @@ def load_factor_available(ac: Aircraft, altitude_m, mach, weight_n=None, wing_ar
     w = ac.weight_n if weight_n is None else weight_n
     atm = atmosphere(altitude_m)
     q = 0.5 * atm.density_kgpm3 * (np.asarray(mach, float) * atm.speed_of_sound_mps) ** 2
-    n_hi, _, lift = aerodynamics.load_factor_limits(ac, q, mach, w, ac.wing_area_m2 * wing_area_scale)
+    n_hi, _, lift = aerodynamics.load_factor_limits(ac, q, mach, w,
+                                                    ac.wing_area_m2 * wing_area_scale)
     return n_hi, lift
 
 

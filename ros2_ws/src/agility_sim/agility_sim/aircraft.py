@@ -15,13 +15,27 @@ import yaml
 
 from agility_sim.errors import AircraftFileError, UnknownNameError
 from agility_sim.tables import Table1D, Table2D
-from agility_sim.units import TO_SI
+from agility_sim.units import TO_SI, UNIT_KINDS
 
 #: Order of the stacked aerodynamic tables (all against Mach).
 AERO_FIELDS = ("lift_curve_slope", "cl_max", "cd0", "induced_drag_factor", "speedbrake_cd")
 AERO_RANGES = {"lift_curve_slope": (1e-3, 100.0), "cl_max": (1e-3, 10.0), "cd0": (0.0, 5.0),
                "induced_drag_factor": (0.0, 10.0), "speedbrake_cd": (0.0, 5.0)}
 THRUST_FIELDS = ("thrust_idle", "thrust_mil", "thrust_max")
+#: The physical kind of each field with units (agility_sim.units.UNIT_KINDS); a field not
+#: listed accepts any unit of TO_SI.
+FIELD_KINDS = {
+    "configuration.wing_area": "area", "configuration.weight": "force",
+    "configuration.alpha_max": "angle",
+    "aerodynamics.lift_curve_slope": "per angle",
+    **{f"aerodynamics.{f}": "dimensionless" for f in AERO_FIELDS[1:]},
+    "propulsion.altitude": "length",
+    **{f"propulsion.{f}": "force" for f in THRUST_FIELDS},
+    "propulsion.tsfc_max": "rate", "propulsion.tsfc_mil": "rate",
+    "controls.roll_rate_max": "angular rate", "controls.roll_capture_time_90": "time",
+    "controls.g_onset_max": "rate", "controls.spool_time": "time",
+    "controls.speedbrake_time": "time", "controls.ps_transition_time": "time",
+}
 
 BUNDLED_DIR = pathlib.Path(__file__).resolve().parent / "aircraft"
 
@@ -94,8 +108,12 @@ class _Reader:
 
     def _units(self, node: dict, path: str) -> float:
         units = node.get("units")
-        if units not in TO_SI:
-            raise self._fail(path + ".units", f"unknown units {units!r}; allowed: {sorted(TO_SI)}")
+        kind = FIELD_KINDS.get(path)
+        allowed = sorted(u for u, k in UNIT_KINDS.items() if kind in (None, k))
+        if units not in allowed:
+            what = f" for {kind}" if kind else ""
+            raise self._fail(path + ".units",
+                             f"unknown units {units!r}{what}; allowed: {', '.join(allowed)}")
         return TO_SI[units]
 
     def quantity(self, path: str, lo: float, hi: float) -> float:

@@ -80,7 +80,8 @@ def atmosphere(altitude_m, *, check: bool = False) -> AtmosphereState:
     """
     h = np.asarray(altitude_m, dtype=float)
     if check and (np.any(h < ALTITUDE_MIN_M) or np.any(h > ALTITUDE_MAX_M)):
-        raise InputRangeError("altitude_m", float(np.max(h)), f"{ALTITUDE_MIN_M}..{ALTITUDE_MAX_M}")
+        bad = h[(h < ALTITUDE_MIN_M) | (h > ALTITUDE_MAX_M)].flat[0]
+        raise InputRangeError("altitude_m", float(bad), f"{ALTITUDE_MIN_M}..{ALTITUDE_MAX_M}")
     i, f = _cells(h)
     return AtmosphereState(*(_value(name, i, f) for name in ("t", "p", "rho", "a", "drho")))
 
@@ -122,5 +123,6 @@ def calibrated_airspeed(mach, pressure_pa):
 def cas_to_mach(cas_mps, pressure_pa):
     """Mach number for a calibrated airspeed [m/s] at static pressure [Pa] (subsonic CAS)."""
     v = np.asarray(cas_mps, dtype=float)
-    qc = SEA_LEVEL_PRESSURE_PA * ((1.0 + 0.2 * (v / SEA_LEVEL_SPEED_OF_SOUND_MPS) ** 2) ** 3.5 - 1.0)
+    qc = SEA_LEVEL_PRESSURE_PA * ((1.0 + 0.2 * (v / SEA_LEVEL_SPEED_OF_SOUND_MPS) ** 2) ** 3.5
+                                  - 1.0)
     return np.sqrt(5.0 * ((qc / np.asarray(pressure_pa) + 1.0) ** (2.0 / 7.0) - 1.0))

@@ -37,9 +37,14 @@ class InputStep(NamedTuple):
     flags: np.ndarray
 
 
+def _clip(x, lo, hi):
+    """np.clip's values (NaN stays NaN) with two ufunc calls: faster for one aircraft."""
+    return np.minimum(np.maximum(x, lo), hi)
+
+
 def bits(condition, flag: int) -> np.ndarray:
     """``flag`` where ``condition`` holds, else 0 (uint32)."""
-    return np.asarray(condition).astype(np.uint32) * np.uint32(flag)
+    return np.asarray(condition, dtype=np.uint32) * np.uint32(flag)
 
 
 def sanitize(cmd: Commands, fallback) -> tuple[Commands, np.ndarray]:
@@ -50,7 +55,7 @@ def sanitize(cmd: Commands, fallback) -> tuple[Commands, np.ndarray]:
     values = [np.asarray(v) for v in cmd]
     floats = [i for i, v in enumerate(values) if v.dtype.kind == "f"]
     total = sum(values[i] for i in floats)
-    if np.all(np.isfinite(total)):  # the usual case: nothing to replace
+    if np.isfinite(total).all():  # the usual case: nothing to replace
         return Commands(*values), np.zeros(np.shape(cmd.roll_value), dtype=bool)
     safe = fallback() if callable(fallback) else fallback
     rejected = np.zeros(np.shape(cmd.roll_value), dtype=bool)
@@ -73,7 +78,7 @@ def step_inputs(
     # Roll: a bank-angle command flown at the roll-rate limit, or a roll-rate command.
     p_lim = roll_rate_max_rad_s * dt_s
     want = np.where(cmd.roll_mode == ROLL_RATE, cmd.roll_value * dt_s, cmd.roll_value - bank_rad)
-    dphi = np.clip(want, -p_lim, p_lim)
+    dphi = _clip(want, -p_lim, p_lim)
     flags |= bits(np.abs(want) > p_lim, FLAG_ROLL_RATE_LIMITED)  # either mode
     bank1 = bank_rad + dphi
 
@@ -81,11 +86,11 @@ def step_inputs(
     dn_lim = g_onset_max_per_s * dt_s
     target = np.where(cmd.normal_mode == NORMAL_G_ONSET, load_factor + cmd.normal_value * dt_s,
                       cmd.normal_value)
-    clamped = np.clip(target, n_min_avail, n_max_avail)
+    clamped = _clip(target, n_min_avail, n_max_avail)
     was_clamped = clamped != target
-    dn = np.clip(clamped - load_factor, -dn_lim, dn_lim)
+    dn = _clip(clamped - load_factor, -dn_lim, dn_lim)
     onset_limited = np.abs(clamped - load_factor) > dn_lim
-    n1 = np.clip(load_factor + dn, n_min_avail, n_max_avail)
+    n1 = _clip(load_factor + dn, n_min_avail, n_max_avail)
     flags |= bits(onset_limited, FLAG_G_ONSET_LIMITED)
     limit_hit = was_clamped | (n1 != load_factor + dn)
     flags |= bits(limit_hit & lift_limited, FLAG_LIFT_LIMITED)
@@ -94,12 +99,12 @@ def step_inputs(
     # Power: a level command with spool dynamics (rate limit), or a power-rate command.
     dp_lim = dt_s / spool_time_s
     want_p = np.where(cmd.power_mode == POWER_RATE, cmd.power_value * dt_s,
-                      np.clip(cmd.power_value, 0.0, 1.0) - throttle)
-    p1 = np.clip(throttle + np.clip(want_p, -dp_lim, dp_lim), 0.0, 1.0)
+                      _clip(cmd.power_value, 0.0, 1.0) - throttle)
+    p1 = _clip(throttle + _clip(want_p, -dp_lim, dp_lim), 0.0, 1.0)
 
     # Speed brake: travel at full range per travel time.
     db_lim = dt_s / speedbrake_time_s
-    sb1 = speedbrake + np.clip(np.clip(cmd.speedbrake, 0.0, 1.0) - speedbrake, -db_lim, db_lim)
+    sb1 = speedbrake + _clip(_clip(cmd.speedbrake, 0.0, 1.0) - speedbrake, -db_lim, db_lim)
 
     bad_range = ((cmd.power_mode != POWER_RATE) & ((cmd.power_value < 0) | (cmd.power_value > 1))
                  ) | (cmd.speedbrake < 0) | (cmd.speedbrake > 1)

@@ -7,7 +7,8 @@
     dW/dt = -(fuel weight flow)
 
 n_N = (L + T sin(alpha)) / W is the total normal force over weight (N_z = L/W plus the
-thrust's normal component), mu the bank about the velocity vector. No wind. psi is the heading (track), unwrapped; gamma may pass 90 deg (loops).
+thrust's normal component), mu the bank about the velocity vector. No wind. psi is the
+heading (track), unwrapped; gamma may pass 90 deg (loops).
 """
 
 from __future__ import annotations

@@ -4,9 +4,16 @@ Order within a step (the models are called in this fixed order):
   1. pilot inputs (controls) advance under their limits, evaluated at the step start;
   2. RK4 integrates the point mass; in each stage, with the inputs interpolated linearly
      across the step: atmosphere -> propulsion -> aerodynamics (trim alpha, which needs
-     T sin(alpha), hence thrust first) -> equations of motion;
+     T sin(alpha), hence thrust first) -> equations of motion. In every stage the load
+     factor is held within the available one at that stage's dynamic pressure,
+     min(n_max, C_Lmax q S / W), and so is the load-factor state at the step's end: N_z
+     never exceeds it, also while the speed bleeds at the lift limit;
   3. end conditions (Mach limit, ground, low speed) freeze the aircraft that meet them;
   4. derived quantities (:func:`Simulation.outputs`) are computed on demand.
+
+The same code advances one aircraft (0-d arrays, where the table and atmosphere lookups
+take a plain-float path) or a batch of N (1-d arrays); a batch equals its members flown
+one by one to rounding (tested to 1e-12).
 """
 
 from __future__ import annotations
@@ -108,7 +115,8 @@ class Simulation:
             raise InputRangeError("mach", float(np.max(m)), f"0.05..{ac.mach_max} (Mach limit)")
         w = ac.weight_n if weight_n is None else weight_n
         parts = np.broadcast_arrays(h, m, np.asarray(flight_path_angle_rad, float),
-                                    np.asarray(heading_rad, float), np.asarray(bank_angle_rad, float),
+                                    np.asarray(heading_rad, float),
+                                    np.asarray(bank_angle_rad, float),
                                     np.asarray(load_factor, float), np.asarray(throttle, float),
                                     np.asarray(speedbrake, float), np.asarray(w, float),
                                     self.wing_area_m2)
@@ -139,7 +147,8 @@ class Simulation:
         T cos(alpha) = D and L + T sin(alpha) = W, wings level. Bisection on throttle."""
         lo = np.zeros(np.shape(state.time_s))
         hi = np.ones(np.shape(state.time_s))
-        s = state._replace(bank_angle_rad=np.zeros_like(lo), flight_path_angle_rad=np.zeros_like(lo))
+        s = state._replace(bank_angle_rad=np.zeros_like(lo),
+                           flight_path_angle_rad=np.zeros_like(lo))
         for _ in range(iterations):
             mid = 0.5 * (lo + hi)
             s = s._replace(throttle=mid)
@@ -255,7 +264,7 @@ class Simulation:
             speedbrake=inp.speedbrake, roll_rate_rad_s=(inp.bank_angle_rad - u0[0]) / dt,
             load_factor_rate_per_s=(n1 - u0[1]) / dt, flags=flags,
         )
-        if np.all(take):
+        if take.all():
             return new
         old = state._replace(roll_rate_rad_s=np.zeros_like(v0),
                              load_factor_rate_per_s=np.zeros_like(v0))
@@ -277,7 +286,8 @@ class Simulation:
         ps = v * (t * np.cos(a) - aero.drag_n) / w
         return Outputs(
             time_s=state.time_s, north_m=state.north_m, east_m=state.east_m, altitude_m=h,
-            true_airspeed_mps=v, calibrated_airspeed_mps=calibrated_airspeed(mach, atm.pressure_pa),
+            true_airspeed_mps=v,
+            calibrated_airspeed_mps=calibrated_airspeed(mach, atm.pressure_pa),
             mach=mach, dynamic_pressure_pa=q, flight_path_angle_rad=gam,
             heading_rad=state.heading_rad, bank_angle_rad=phi,
             roll_rate_rad_s=state.roll_rate_rad_s, angle_of_attack_rad=a, pitch_angle_rad=theta,

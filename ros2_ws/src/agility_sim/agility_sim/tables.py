@@ -119,7 +119,9 @@ class Table2D:
 
     def fields(self, x, y) -> tuple[list[np.ndarray], np.ndarray]:
         """([z_0, ..., z_k-1], clamped) at (``x``, ``y``): one array per quantity."""
-        xa, ya = np.broadcast_arrays(np.asarray(x, dtype=float), np.asarray(y, dtype=float))
+        xa, ya = np.asarray(x, dtype=float), np.asarray(y, dtype=float)
+        if xa.shape != ya.shape:
+            xa, ya = np.broadcast_arrays(xa, ya)
         i, tx, cx = self._ax.locate(xa)
         j, ty, cy = self._ay.locate(ya)
         cell = i * self._ncell_y + j

@@ -37,6 +37,21 @@ TO_SI: dict[str, float] = {
     "per_h": 1.0 / 3600.0,
 }
 
+#: The physical kind of each named unit: an aircraft-file field accepts only units of its
+#: kind (see agility_sim.aircraft.FIELD_KINDS).
+UNIT_KINDS: dict[str, str] = {
+    "m": "length", "ft": "length",
+    "m2": "area", "ft2": "area",
+    "N": "force", "lbf": "force", "kN": "force",
+    "rad": "angle", "deg": "angle",
+    "per_rad": "per angle", "per_deg": "per angle",
+    "rad_s": "angular rate", "deg_s": "angular rate",
+    "s": "time",
+    "per_s": "rate", "per_h": "rate", "g_s": "rate",
+    "-": "dimensionless",
+    "kg_s": "mass flow", "lb_h": "mass flow",
+}
+
 
 def ft(x_m):
     """Metres to feet."""

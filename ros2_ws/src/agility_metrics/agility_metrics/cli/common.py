@@ -5,6 +5,7 @@ from __future__ import annotations
 import argparse
 import json
 import math
+import os
 import sys
 
 import numpy as np
@@ -47,7 +48,8 @@ def check_altitude_ft(value: float) -> float:
 
 def check_mach(ac: Aircraft, value: float) -> float:
     if not (math.isfinite(value) and 0.05 <= value < ac.mach_max):
-        raise InputRangeError("--mach", value, f"0.05..{ac.mach_max:g} (the aircraft's Mach limit)")
+        raise InputRangeError("--mach", value,
+                              f"0.05..{ac.mach_max:g} (the aircraft's Mach limit)")
     return value
 
 
@@ -82,4 +84,8 @@ def run_guarded(func, args) -> int:
     except KeyboardInterrupt:
         sys.stderr.write("agility: interrupted\n")
         return 130
+    except BrokenPipeError:  # the reader went away (e.g. `| head`): stop quietly
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(devnull, sys.stdout.fileno())
+        return 1
     return 0

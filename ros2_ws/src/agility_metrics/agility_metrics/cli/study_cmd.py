@@ -80,6 +80,13 @@ def run(args) -> int:
         raise AgilityError(f"{exc.filename}: cannot create: {exc.strerror}") from None
     jobs = args.jobs or os.cpu_count() or 1
     mode = "headless" if args.headless else "graph"
+    if not args.headless:  # fail fast, in one line, if the graph is not installed
+        from agility_metrics.graph.launcher import LaunchError, executable
+
+        try:
+            executable("agility_sim", "flight_dynamics")
+        except LaunchError as exc:
+            raise AgilityError(f"graph mode: {exc} (or use --headless)") from None
     sys.stderr.write(f"agility study: {len(specs)} runs ({mode}, {jobs} jobs) -> {bags}\n")
     from tqdm import tqdm
 

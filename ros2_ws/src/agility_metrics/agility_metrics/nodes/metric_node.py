@@ -140,7 +140,7 @@ class MetricNode(GraphNode):
                                   ("m/s^3", "rad/s^2", "rad/s^2"), values, strict=True):
             m = AgilityMetric(name=name, value=float(v), units=units, valid=bool(v == v),
                               reason="instantaneous (causal differences)",
-                              maneuver=self.names.get(i, ""), maneuver_index=i,
+                              maneuver=self.name_of(i), maneuver_index=i,
                               mach=float(buf[-1].mach), altitude_m=float(buf[-1].altitude_m),
                               load_factor=float(buf[-1].load_factor), window_start_s=t,
                               window_end_s=t, source=AgilityMetric.SOURCE_LIVE)
@@ -161,7 +161,7 @@ class MetricNode(GraphNode):
         if int(buf[-1].step) < end or self.aircraft is None:
             return  # wait for the last states (another writer) or the run description
         buf = [m for m in buf if int(m.step) <= end]
-        name = self.names.get(i) or self.info["maneuvers"][i]["name"]
+        name = self.name_of(i)
         history = history_from_msgs(buf)
         params = self.params[i] if i < len(self.params) else None
         ctx = metric_context(self.aircraft, name, history, params)
@@ -180,6 +180,12 @@ class MetricNode(GraphNode):
                                + ", ".join(f"{r.name}={r.value:.6g}" for r in mine))
         self.done.add(i)
         self.drop(i)
+
+    def name_of(self, i: int) -> str:
+        """The maneuver's name: from the run description (deterministic), else its events."""
+        if self.info and i < len(self.info.get("maneuvers", [])):
+            return str(self.info["maneuvers"][i]["name"])
+        return self.names.get(i, "")
 
     def drop(self, i: int) -> None:
         for d in (self.states, self.events):

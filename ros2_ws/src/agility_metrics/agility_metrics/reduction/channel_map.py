@@ -56,6 +56,7 @@ class Source:
     offset: float = 0.0
     range: tuple[float, float] | None = None
     unwrap: bool = False
+    units_given: bool = False  #: the map named the units (else a CSV units row may)
 
     def convert(self, raw):
         """Raw values (array) to SI."""
@@ -134,12 +135,14 @@ def _source(origin: str, channel: str, spec) -> Source:
     if rng is not None:
         if not (isinstance(rng, (list, tuple)) and len(rng) == 2):
             raise _fail(origin, where + ".range", "expected [raw at 0, raw at 1]")
-        rng = (_number(origin, where + ".range", rng[0]), _number(origin, where + ".range", rng[1]))
+        rng = (_number(origin, where + ".range", rng[0]),
+               _number(origin, where + ".range", rng[1]))
         if rng[0] == rng[1]:
             raise _fail(origin, where + ".range", "the two ends must differ")
-    return Source(channel, fld, topic, u, _number(origin, where + ".scale", spec.get("scale", 1.0)),
+    return Source(channel, fld, topic, u,
+                  _number(origin, where + ".scale", spec.get("scale", 1.0)),
                   _number(origin, where + ".offset", spec.get("offset", 0.0)), rng,
-                  bool(spec.get("unwrap", channel == "heading_rad")))
+                  bool(spec.get("unwrap", channel == "heading_rad")), "units" in spec)
 
 
 def _time(origin: str, spec) -> TimeSource:
@@ -164,7 +167,8 @@ def parse_channel_map(doc, origin: str) -> ChannelMap:
         raise _fail(origin, "top level", "expected a mapping with 'channels'")
     extra = set(doc) - _TOP_KEYS
     if extra:
-        raise _fail(origin, sorted(extra)[0], f"unknown key; allowed: {', '.join(sorted(_TOP_KEYS))}")
+        raise _fail(origin, sorted(extra)[0],
+                    f"unknown key; allowed: {', '.join(sorted(_TOP_KEYS))}")
     chans = doc.get("channels")
     if not isinstance(chans, dict) or not chans:
         raise _fail(origin, "channels", "expected a non-empty mapping of channel: source")
@@ -203,7 +207,8 @@ def parse_channel_map(doc, origin: str) -> ChannelMap:
     aircraft = doc.get("aircraft")
     if aircraft is not None and not isinstance(aircraft, str):
         raise _fail(origin, "aircraft", "expected an aircraft name or file path")
-    return ChannelMap(str(doc.get("name", Path(origin).stem)), origin, _time(origin, doc.get("time")),
+    return ChannelMap(str(doc.get("name", Path(origin).stem)), origin,
+                      _time(origin, doc.get("time")),
                       sources, consts, aircraft, topic_of("events"), topic_of("metrics"))
 
 

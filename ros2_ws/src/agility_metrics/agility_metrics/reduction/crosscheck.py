@@ -53,7 +53,7 @@ def compare(reduced, live: dict) -> str:
 
 
 def cross_check(res) -> list[dict]:
-    """Match recorded maneuvers to test points; fill ``tp.events``, ``tp.crosscheck``, ``tp.live``."""
+    """Match recorded maneuvers to test points (fills their events, crosscheck and live)."""
     rows: list[dict] = []
     groups = event_groups(res.events)
     used: set[str] = set()
@@ -63,7 +63,8 @@ def cross_check(res) -> list[dict]:
             p = tp.point
             a0, a1 = p.start_s + tp.time_offset_s, p.end_s + tp.time_offset_s
             s = _overlap(a0, a1, g["start_s"], g["end_s"])
-            if s > score or (best is None and g["start_s"] == g["end_s"] and a0 <= g["start_s"] <= a1):
+            instant = g["start_s"] == g["end_s"] and a0 <= g["start_s"] <= a1
+            if s > score or (best is None and instant):
                 best, score = tp, s
         row = {"maneuver": g["maneuver"], "maneuver_index": g["maneuver_index"],
                "start_s": g["start_s"], "end_s": g["end_s"], "outcome": g["outcome"],

@@ -10,10 +10,11 @@ position, altitude, speed, Mach and angle channel whose own ``sigma`` exceeds it
 (0.05 m, 0.02 m/s, 1e-4, 0.011 deg) is replaced by a Savitzky-Golay fit: polynomial order
 3, window ``smooth_window_s`` (default 0.5 s, i.e. 11 samples at 20 Hz, 51 at 100 Hz; a
 -3 dB bandwidth near 2.5 Hz), twice that for the pitch attitude and flight-path angle,
-whose rates the metrics take by differencing (:data:`DIFFERENTIATED`). Rates, load factors, forces, commands (throttle, speed
-brake) and flag words are never smoothed (:data:`SMOOTHED_KINDS` says why); the metrics'
-own derivatives of them use the Savitzky-Golay derivative instead (below). Clean data, such as
-this project's own bags, pass unchanged (``--smooth on|off`` overrides).
+whose rates the metrics take by differencing (:data:`DIFFERENTIATED`). Rates, load
+factors, forces, commands (throttle, speed brake) and flag words are never smoothed
+(:data:`SMOOTHED_KINDS` says why); derivatives of them use the Savitzky-Golay derivative
+instead (below). Clean data, such as this project's own bags, pass unchanged
+(``--smooth on|off`` overrides).
 
 **Derivatives** of channels (roll rate, load-factor rate, heading and flight-path rates,
 P_s = dh_e/dt) use a Savitzky-Golay first derivative, quadratic, over

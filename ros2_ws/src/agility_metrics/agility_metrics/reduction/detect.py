@@ -279,6 +279,10 @@ class Detector:
                                 f"{f.t[after - 1] - f.t[b1]:.1f} s (< 1 s quasi-steady average)")
             tp.info["transitions"] = float(len(g))
             tp.info["throttle_source"] = f.throttle_source  # type: ignore[assignment]
+            dh = float(np.max(np.abs(f.alt[before:after] - f.alt[before])))
+            if dh > 200 * 0.3048:
+                tp.flags.append(f"altitude not held: {dh / 0.3048:.0f} ft from the first dwell "
+                                "(> 200 ft; the P_s states are not at one altitude)")
             self._claim(before, after, tp)
 
     def _dwell_start(self, a: int) -> int:
@@ -297,8 +301,8 @@ class Detector:
         """Flag a dwell that ends before thrust is within 5 % of its new steady value."""
         f = self.f
         if stop - b < 3:
-            tp.flags.append(f"dwell too short for a full spool after the throttle move {direction} "
-                            f"at {f.at(a):.1f} s (no dwell before the next move)")
+            tp.flags.append(f"dwell too short for a full spool after the throttle move "
+                            f"{direction} at {f.at(a):.1f} s (no dwell before the next move)")
             return
         if f.thrust is None or not np.isfinite(f.thrust[a:stop]).all():
             return
@@ -314,8 +318,9 @@ class Detector:
         still_moving = abs(float(tr[stop - 1]) - float(tr[max(a, stop - 1 - f.k(0.5))])) \
             > 0.02 * span
         if still_moving or settle >= stop - 1:
-            tp.flags.append(f"dwell too short for a full spool after the throttle move {direction} "
-                            f"at {f.at(a):.1f} s (thrust still changing at {f.at(stop - 1):.1f} s)")
+            tp.flags.append(f"dwell too short for a full spool after the throttle move "
+                            f"{direction} at {f.at(a):.1f} s (thrust still changing at "
+                            f"{f.at(stop - 1):.1f} s)")
         else:
             tp.marks.append((f.at(settle), "thrust within 5 %"))
 
@@ -502,7 +507,8 @@ class Detector:
         tp.marks = [(f.at(s), "roll-in")]
         k180 = np.flatnonzero(dpsi >= th.heading_required_deg)
         if k180.size:
-            tp.marks.append((f.at(s + int(k180[0])), f"heading change {th.heading_required_deg:g} deg"))
+            tp.marks.append((f.at(s + int(k180[0])),
+                             f"heading change {th.heading_required_deg:g} deg"))
         else:
             tp.flags.append(f"heading change only {dpsi.max():.0f} deg "
                             f"(< {th.heading_required_deg:g} deg)")
@@ -535,7 +541,8 @@ class Detector:
 
     def _level_turn(self, s: int, e: int) -> None:
         f, th = self.f, self.th
-        steady = (np.abs(f.p[s:e]) <= th.roll_still_deg_s) & (np.abs(f.bank[s:e]) >= th.bank_turn_deg)
+        steady = (np.abs(f.p[s:e]) <= th.roll_still_deg_s) & (
+            np.abs(f.bank[s:e]) >= th.bank_turn_deg)
         best = max(runs(steady), key=lambda r: r[1] - r[0], default=None)
         if best is None or f.t[s + best[1] - 1] - f.t[s + best[0]] < th.level_turn_min_s:
             return

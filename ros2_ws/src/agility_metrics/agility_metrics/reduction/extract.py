@@ -46,6 +46,7 @@ class Extracted:
     metadata: dict = field(default_factory=dict)
     issues: list[str] = field(default_factory=list)
     topics: dict[str, tuple[str, int]] = field(default_factory=dict)  #: topic -> (type, count)
+    run_info: dict = field(default_factory=dict)  #: this project's run description, if any
 
 
 def extract(path: str | Path, cmap: ChannelMap | None = None) -> Extracted:
@@ -77,10 +78,16 @@ def extract(path: str | Path, cmap: ChannelMap | None = None) -> Extracted:
             ex.issues.append(f"channel {name}: column {src.field!r} not in the file")
             continue
         unit_src = src
-        if src.unit.si == "" and src.field in table.units:
+        if not src.units_given and src.range is None and src.field in table.units \
+                and not cmap.origin.startswith("builtin"):
+            from agility_metrics.reduction.errors import ChannelMapError
             from agility_metrics.reduction.units import unit
 
-            unit_src = _with_unit(src, unit(table.units[src.field], f"{p}: units row"))
+            try:
+                unit_src = _with_unit(src, unit(table.units[src.field], "units row"))
+            except ChannelMapError:
+                ex.issues.append(f"channel {name}: units row says {table.units[src.field]!r}, "
+                                 "not a known unit; SI assumed")
         ex.series[name] = Series(t, unit_src.convert(col), src.label, src.unwrap)
     return ex
 
@@ -127,6 +134,8 @@ def _from_bag(p: Path, cmap: ChannelMap | None) -> Extracted:
                              f"{', '.join(n for n, _ in items)} unavailable")
             continue
         if not bag.decodable(topic):
+            if bag.topics[topic].count == 0 and topic not in bag.unknown:
+                ex.issues.append(f"topic {topic} has no messages")
             continue
         fields = []
         for name, src in items:
@@ -148,6 +157,7 @@ def _from_bag(p: Path, cmap: ChannelMap | None) -> Extracted:
                                      src.unwrap)
         if extra:
             ex.record_time = Series(t, cols.numbers["time_s"], f"{topic}:time_s")
+    ex.run_info = _run_info(bag, ex.issues)
     if cmap.events_topic:
         ex.events = _events(bag, cmap.events_topic, ex.issues)
     if cmap.metrics_topic:
@@ -220,6 +230,28 @@ def _closure(defs: dict, typename: str) -> dict:
             if desc[0] == Nodetype.NAME:
                 todo.append(desc[1])
     return out
+
+
+RUN_INFO_TOPIC = "/agility/run_info"
+
+
+def _run_info(bag, issues: list[str]) -> dict:
+    """The run description a graph run records (metadata custom_data, else its topic)."""
+    import json
+
+    custom = (bag.metadata.get("rosbag2") or {}).get("custom_data") or {}
+    text = custom.get("agility.run_info") if isinstance(custom, dict) else None
+    if not text and RUN_INFO_TOPIC in bag.topics:
+        msgs = _deserialize(bag, RUN_INFO_TOPIC, issues)
+        text = getattr(msgs[-1][1], "data", "") if msgs else ""
+    if not text:
+        return {}
+    try:
+        doc = json.loads(text)
+    except (TypeError, ValueError):
+        issues.append("run description is not valid JSON; ignored")
+        return {}
+    return doc if isinstance(doc, dict) else {}
 
 
 def _stamp(msg, log_ns: int) -> float:

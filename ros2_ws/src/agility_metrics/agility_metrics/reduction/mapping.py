@@ -76,7 +76,40 @@ def compute(tp: TestPoint, h: Mapping[str, np.ndarray], aircraft,
         return {}
     ctx = metric_context(aircraft, tp.maneuver, part, None,
                          **context_overrides(tp, smoothing_window))
-    return compute_maneuver_metrics(tp.maneuver, part, detected_events(tp), ctx)
+    out = compute_maneuver_metrics(tp.maneuver, part, detected_events(tp), ctx)
+    if tp.maneuver == "level_turn":
+        out = {**level_turn_metrics(tp, part), **out}
+    return out
+
+
+def level_turn_metrics(tp: TestPoint, h: Mapping[str, np.ndarray]) -> dict[str, MetricResult]:
+    """A steady level turn's measured turn rate and McAtee bleed rate (dV_CAS/dt at its N_z).
+
+    :mod:`maneuver_metrics` has no level-turn entry (the library flies level turns only as
+    set-up); these come from the metrics package's own functions, over the steady part.
+    """
+    from agility_metrics.metrics import events as ev
+    from agility_metrics.metrics import mcatee
+    from agility_metrics.metrics.result import result
+
+    t0, t1 = tp.core
+    t = np.asarray(h[TIME], dtype=float)
+    cond = {"window_start_s": t0, "window_end_s": t1,
+            "mach": ev.interp_at(t, h["mach"], t0),
+            "altitude_m": ev.interp_at(t, h["altitude_m"], t0),
+            "load_factor": ev.mean_over(t, h["load_factor"], t0, t1)}
+    psi = np.asarray(h["heading_rad"], dtype=float)
+    rate = abs(ev.interp_at(t, psi, t1) - ev.interp_at(t, psi, t0)) / (t1 - t0)
+    why = "" if not tp.flags else "; ".join(tp.flags)
+    ok = not tp.flags
+    bleed = mcatee.cas_rate_from_history(h, t0, t1)
+    return {
+        "turn_rate_rad_s": result("turn_rate_rad_s", rate, "rad/s",
+                                  why or "mean heading rate over the steady turn", ok, **cond),
+        "mcatee_bleed_rate_mps2": result("mcatee_bleed_rate_mps2", bleed, "m/s^2",
+                                         why or "mean dV_CAS/dt over the steady turn at its N_z",
+                                         ok, **cond),
+    }
 
 
 def compute_safe(tp: TestPoint, h: Mapping[str, np.ndarray], aircraft,

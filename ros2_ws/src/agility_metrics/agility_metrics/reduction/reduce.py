@@ -121,6 +121,25 @@ def _aircraft(name: str):
     return load_aircraft(name)
 
 
+def _recorded_aircraft(ex: Extracted, res: InputResult):
+    """The aircraft model recorded in a project bag's run description (file content)."""
+    a = ex.run_info.get("aircraft") if ex.run_info else None
+    if not isinstance(a, dict) or not isinstance(a.get("text"), str):
+        return None
+    try:
+        import yaml
+        from agility_sim.aircraft import parse_aircraft
+
+        ac = parse_aircraft(yaml.safe_load(a["text"]), str(a.get("source", "<run info>")),
+                            a["text"])
+    except Exception as exc:  # noqa: BLE001 - a bad recorded model falls back to the default
+        res.issues.append(f"recorded aircraft model unusable ({type(exc).__name__}); "
+                          "using f99a")
+        return None
+    res.aircraft = f"{ac.name} (recorded in the bag)"
+    return ac
+
+
 def _history(ex: Extracted, q: Quality) -> dict[str, np.ndarray]:
     cleaned = {k: clean_series(s, q) for k, s in ex.series.items()}
     if ex.record_time is not None:
@@ -177,8 +196,9 @@ def _reduce_into(res: InputResult, options: ReduceOptions) -> None:
     res.issues, res.events, res.live_metrics = ex.issues, ex.events, ex.live_metrics
     res.metadata = ex.metadata
     res.aircraft = options.aircraft or ex.cmap.aircraft or "f99a"
+    recorded = None if (options.aircraft or ex.cmap.aircraft) else _recorded_aircraft(ex, res)
     try:
-        ac = _aircraft(res.aircraft)
+        ac = recorded or _aircraft(res.aircraft)
     except ReductionError:
         raise
     except Exception as exc:  # AircraftFileError etc. are AgilityErrors with one line

@@ -17,7 +17,7 @@ from pathlib import Path
 
 import numpy as np
 
-from agility_metrics.reduction.derive import __doc__ as SMOOTHER_DOC
+from agility_metrics.reduction import derive, detect, mapping
 from agility_metrics.reduction.reduce import InputResult, Reduction, TestPointResult
 from agility_metrics.reduction.tables import (
     display,
@@ -28,6 +28,7 @@ from agility_metrics.reduction.tables import (
 
 FT = 0.3048
 KT = 1852.0 / 3600.0
+MAX_POINTS = 1500  #: per plotted series
 
 _CSS = """body{font-family:sans-serif;margin:2em;max-width:75em;color:#222}
 table{border-collapse:collapse;margin:.5em 0}td,th{border:1px solid #bbb;padding:2px 6px;
@@ -44,7 +45,8 @@ def _jsonable(obj):
 
 def write_tables(red: Reduction, out: Path) -> None:
     """metrics.csv, test_points.csv and reduction.json."""
-    for name, rows in (("metrics.csv", metric_rows(red)), ("test_points.csv", test_point_rows(red))):
+    tables = (("metrics.csv", metric_rows(red)), ("test_points.csv", test_point_rows(red)))
+    for name, rows in tables:
         with open(out / name, "w", newline="") as f:
             cols = list(rows[0]) if rows else ["input", "test_point"]
             w = csv.DictWriter(f, cols)
@@ -72,7 +74,8 @@ def _plot(inp: InputResult, tp: TestPointResult, path: Path) -> bool:
         "pitch_angle_rad", "throttle", "speedbrake", "specific_excess_power_mps")}
     p = tp.point
     t = h["time_s"]
-    sel = slice(p.i0, p.i1)
+    step = max(1, (p.i1 - p.i0) // MAX_POINTS)  # plotting more points shows nothing more
+    sel = slice(p.i0, p.i1, step)
     tt = t[sel]
     deg = np.degrees
     panels = [
@@ -103,10 +106,12 @@ def _plot(inp: InputResult, tp: TestPointResult, path: Path) -> bool:
                     ax2.plot(tt, y, lw=1.0, color="tab:red", label=name)
             ax2.set_ylabel(lab2, color="tab:red")
         ax.axvspan(p.core[0], p.core[1], color="tab:blue", alpha=0.06)
-        for when, _ in p.marks:
-            ax.axvline(when, color="k", lw=0.8)
-        for e in tp.events:
-            ax.axvline(e["time_s"] - tp.time_offset_s, color="0.5", lw=0.8, ls="--")
+        trans = ax.get_xaxis_transform()  # x in data, y in axes fraction
+        if p.marks:
+            ax.vlines([m[0] for m in p.marks], 0, 1, transform=trans, colors="k", lw=0.8)
+        if tp.events:
+            ax.vlines([e["time_s"] - tp.time_offset_s for e in tp.events], 0, 1,
+                      transform=trans, colors="0.5", lw=0.8, linestyles="--")
         if len(series) > 1:
             ax.legend(fontsize=7, loc="best")
     top = axes[0]
@@ -115,7 +120,7 @@ def _plot(inp: InputResult, tp: TestPointResult, path: Path) -> bool:
                      fontsize=6, va="top", ha="right")
     axes[-1].set_xlabel("time [s]")
     fig.suptitle(f"{tp.id} {p.maneuver} ({Path(inp.path).name})", fontsize=10)
-    fig.tight_layout()
+    fig.subplots_adjust(left=0.09, right=0.9, top=0.95, bottom=0.06, hspace=0.12)
     fig.savefig(path)
     plt.close(fig)
     return True
@@ -132,7 +137,8 @@ def _fmt(v: float) -> str:
 def _section(inp: InputResult, tp: TestPointResult, img: str | None) -> str:
     p = tp.point
     info = p.info
-    cond = (f"M {info.get('mach', math.nan):.3f}, {info.get('altitude_m', math.nan) / FT:,.0f} ft, "
+    cond = (f"M {info.get('mach', math.nan):.3f}, "
+            f"{info.get('altitude_m', math.nan) / FT:,.0f} ft, "
             f"N_z {info.get('load_factor', math.nan):.2f} g")
     out = [f"<section id='{tp.id}'><h2>{tp.id}: {_e(p.maneuver)}</h2>",
            f"<p>{_e(Path(inp.path).name)}, record {tp.segment}; window "
@@ -158,7 +164,8 @@ def _section(inp: InputResult, tp: TestPointResult, img: str | None) -> str:
     marks = "".join(f"<li>{t:.2f} s: {_e(lab)}</li>" for t, lab in p.marks)
     out.append(f"<h3>Detected marks</h3><ul>{marks or '<li>none</li>'}</ul>")
     cc = "".join(f"<li>{_e(c)}</li>" for c in tp.crosscheck)
-    out.append(f"<h3>Cross-check with recorded events</h3><ul>{cc or '<li>no events recorded</li>'}"
+    none = "<li>no events recorded</li>"
+    out.append(f"<h3>Cross-check with recorded events</h3><ul>{cc or none}"
                "</ul></section>")
     return "\n".join(out)
 
@@ -184,7 +191,8 @@ def _input_block(inp: InputResult) -> str:
                    f"Smoothed: {_e(sm)}. Derived: {_e(dv)}. Unavailable: {_e(un)}.</p>")
     if inp.crosscheck:
         out.append("<h3>Recorded maneuvers (cross-check)</h3><table><tr><th>#</th>"
-                   "<th>maneuver</th><th>recorded [s]</th><th>test point</th><th>verdict</th></tr>")
+                   "<th>maneuver</th><th>recorded [s]</th><th>test point</th>"
+                   "<th>verdict</th></tr>")
         for r in inp.crosscheck:
             out.append(f"<tr><td>{_e(r['maneuver_index'])}</td><td>{_e(r['maneuver'])}</td>"
                        f"<td>{r['start_s']:.2f}-{r['end_s']:.2f}</td><td>{_e(r['test_point'])}"
@@ -228,7 +236,7 @@ def write_report(red: Reduction, out: str | Path, plots: bool = True) -> Path:
                 if _plot(inp, tp, out / name):
                     img = name
             parts.append(_section(inp, tp, img))
-    doc = html.escape(SMOOTHER_DOC or "")
+    doc = "\n\n".join(html.escape(m.__doc__ or "") for m in (detect, mapping, derive))
     parts.append(f"<section><h2>Method</h2><pre>{doc}</pre></section></body></html>")
     index = out / "index.html"
     index.write_text("\n".join(parts))

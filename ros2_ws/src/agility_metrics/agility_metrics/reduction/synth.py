@@ -264,7 +264,7 @@ float32 mach_number
 string adc_id
 """,
     "fti_msgs/msg/Vector3ft": "float64 x\nfloat64 y\nfloat64 z\n",
-    "fti_msgs/msg/Inertial": """# INS solution: attitude in degrees, heading 0..360, position in feet (NED)
+    "fti_msgs/msg/Inertial": """# INS solution: attitude [deg], heading 0..360, position [ft] (NED)
 std_msgs/Header header
 float64 roll_deg
 float64 pitch_deg

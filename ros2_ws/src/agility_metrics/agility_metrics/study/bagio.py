@@ -83,9 +83,10 @@ def _stamp(store, t_s: float):
 
 def write_bag(path: str | Path, rec, aircraft=None) -> Path:
     """Write ``rec`` (history, events, descriptions) as a new rosbag2 directory."""
+    from agility_sim.sim import Outputs
+
     from agility_metrics.bag import BagWriter
     from agility_metrics.bag.types import typestore
-    from agility_sim.sim import Outputs
 
     store = typestore()
     State = store.types["agility_msgs/msg/AircraftState"]

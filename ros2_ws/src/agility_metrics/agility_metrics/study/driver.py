@@ -11,7 +11,6 @@ from __future__ import annotations
 
 import os
 import sys
-import time
 import traceback
 from collections.abc import Callable, Sequence
 from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wait
@@ -24,6 +23,10 @@ from agility_metrics.study.records import RunRecord, is_finished, write_record
 #: ROS domain ids for graph workers: 1..101 (higher ids collide with Linux's ephemeral
 #: ports under Fast DDS, and discovery then fails)
 DOMAIN_RANGE = range(1, 102)
+
+
+#: graph attempts per run (a discovery timeout is retried in another domain)
+GRAPH_ATTEMPTS = 2
 
 
 def worker_domains(jobs: int, seed: int | None = None) -> list[int]:
@@ -110,9 +113,16 @@ def graph_worker(spec: RunSpec, aircraft_name: str, bags: str, dt_s: float,
     from agility_metrics.study import graphrun
 
     try:
-        rec = graphrun.fly_spec(spec, aircraft_name, Path(bags), dt_s)
-    except Exception as exc:  # noqa: BLE001
-        rec = _failed(spec, aircraft_name, "graph", f"{type(exc).__name__}: {exc}")
+        for attempt in range(GRAPH_ATTEMPTS):
+            try:
+                rec = graphrun.fly_spec(spec, aircraft_name, Path(bags), dt_s)
+            except Exception as exc:  # noqa: BLE001
+                rec = _failed(spec, aircraft_name, "graph", f"{type(exc).__name__}: {exc}")
+            if rec.status != "failed" or "discovery" not in rec.reason:
+                break
+            # a discovery timeout is transient (load, or another graph in the domain):
+            # try once more in another domain
+            os.environ["ROS_DOMAIN_ID"] = str(worker_domains(1, seed=domain * 7 + attempt)[0])
     finally:
         for k, v in saved.items():
             if v is None:
@@ -126,8 +136,11 @@ def graph_worker(spec: RunSpec, aircraft_name: str, bags: str, dt_s: float,
 def run_matrix(specs: Sequence[RunSpec], bags: str | Path, aircraft: str = "f99a",
                jobs: int | None = None, headless: bool = True, dt_s: float = 0.01,
                resume: bool = True, progress: Callable[[Outcome], None] | None = None,
-               ) -> list[Outcome]:
-    """Fly every run not yet finished under ``bags``; report each outcome as it arrives."""
+               write_bags: bool = True) -> list[Outcome]:
+    """Fly every run not yet finished under ``bags``; report each outcome as it arrives.
+
+    ``write_bags=False`` (headless only) keeps just the records (history.npz), for timing.
+    """
     bags = str(bags)
     Path(bags).mkdir(parents=True, exist_ok=True)
     outcomes: list[Outcome] = []
@@ -146,7 +159,8 @@ def run_matrix(specs: Sequence[RunSpec], bags: str | Path, aircraft: str = "f99a
 
         # small batches keep every worker busy; a batch costs about as much as one run
         size = max(1, -(-len(todo) // (jobs * 2))) if jobs > 1 else 64
-        tasks = [(headless_worker, (g, aircraft, bags, dt_s)) for g in group_runs(todo, size)]
+        tasks = [(headless_worker, (g, aircraft, bags, dt_s, write_bags))
+                 for g in group_runs(todo, size)]
     else:
         tasks = [(graph_worker, (s, aircraft, bags, dt_s)) for s in todo]
     if not tasks:
@@ -205,9 +219,3 @@ def _guard(fn, args, runs: list[RunSpec]) -> list[Outcome]:
         return fn(*args)
     except Exception as exc:  # noqa: BLE001
         return [Outcome(s.run_id, "failed", f"{type(exc).__name__}: {exc}", 0.0) for s in runs]
-
-
-def timed(fn, *args, **kw):
-    t0 = time.perf_counter()
-    out = fn(*args, **kw)
-    return out, time.perf_counter() - t0

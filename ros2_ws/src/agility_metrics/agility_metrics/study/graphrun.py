@@ -28,8 +28,8 @@ def fly_spec(spec: RunSpec, aircraft_name: str, bags: Path, dt_s: float = 0.01,
 
     from agility_metrics.graph.launcher import METRIC_FAMILIES, run_card
     from agility_metrics.study import bagio
-    from agility_metrics.study.headless import Flown
     from agility_metrics.study.driver import record_of
+    from agility_metrics.study.headless import Flown
 
     run_dir = Path(bags) / spec.run_id
     bag = run_dir / bagio.BAG_SUBDIR

@@ -13,7 +13,6 @@ from agility_metrics.study.fit import Fit, fit_series
 from agility_metrics.study.thesis_tables import (
     CONTROL_COLUMNS,
     CONTROL_SLOPE_TABLE,
-    DESIGN_MODES,
     SLOPE_TABLE_OF_TRAJECTORY,
     thesis_table,
 )
@@ -107,10 +106,6 @@ def thesis_series(table: int, metric: str, variation: str):
     except KeyError:
         return None
     return block.levels_pct, row.values
-
-
-def design_columns() -> tuple[str, ...]:
-    return DESIGN_MODES
 
 
 __all__ = ["SLOPE_TABLE_OF_TRAJECTORY", "slope_tables", "source_of", "thesis_series"]

@@ -170,7 +170,8 @@ def build_matrix(weight0_lb: float = 20000.0, design_levels=LEVELS_DESIGN_PCT,
             st = CONTROL_SETTINGS[(n, mode)]
             for lv in control_levels:
                 v = Variation(mode, float(lv))
-                params = normalize_params(traj.maneuver, {**st.params, **st.vary(float(lv) / 100.0)})
+                params = normalize_params(traj.maneuver,
+                                          {**st.params, **st.vary(float(lv) / 100.0)})
                 runs.append(RunSpec(f"t{n}-{v.tag}", "trajectory", n, "control", traj.maneuver,
                                     traj.mach, traj.altitude_ft, params, (v,), st.name))
     return _merge(runs)

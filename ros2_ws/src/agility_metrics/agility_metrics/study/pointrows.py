@@ -79,8 +79,9 @@ def point_rows(rec, aircraft) -> dict[str, dict]:
         dt = eidetics.transition_time(aircraft.spool_time_s * scale, aircraft.speedbrake_time_s)
         aa = pm.axial_agility_point(aircraft, h, m, transition_time_s=dt, **kw)
         src = "point_metrics.axial_agility_point(spool time x scale)"
+        dps_ft_s = float(np.ravel(aa.delta_ps_mps)[0]) / FT_M
         out["eidetics_axial"] = _e(aa.value_mps2, "m/s^2", src,
-                                   f"delta P_s {float(np.ravel(aa.delta_ps_mps)[0]) / FT_M:.1f} ft/s at 1 g")
+                                   f"delta P_s {dps_ft_s:.1f} ft/s at 1 g")
         out["transition_time"] = _e(aa.transition_time_s, "s", src)
     return out
 

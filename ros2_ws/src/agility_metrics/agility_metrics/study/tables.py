@@ -9,7 +9,6 @@ from __future__ import annotations
 
 import csv
 import math
-from collections.abc import Callable
 from pathlib import Path
 
 from agility_metrics.study.fit import Fit, signs_agree
@@ -194,5 +193,3 @@ def write_ours_layout(res: ResultSet, t: ThesisTable, out_dir: Path) -> Path:
                 w.writerow([r.label, *(txt for _, txt in our_cells(res, t, b, r))])
     return p
 
-
-Writer = Callable[..., tuple[Path, Path]]

@@ -1,3 +1,4 @@
+# ruff: noqa: E501 - the transcribed tables keep the thesis's long rows on one line each
 """The thesis's Tables 2-33 (Fox 1991, Chapter III and Appendix B), transcribed.
 
 The tables are kept as text in the thesis's own layout: the same rows, columns, printed
@@ -68,7 +69,7 @@ herbst_turn | Turn (deg/sec^2) | deg/sec^2 | -1.1434  -1.0070  -0.8906  -0.7894 
 herbst_axial | Axial (ft/sec^3) | ft/sec^3 | 2.4215  2.1736  1.9628  1.7798  1.6206
 herbst_pitch | Pitch (deg/sec^2) | deg/sec^2 | -0.6645  -0.5637  -0.4802  -0.4091  -0.3477
 
-@table 3 kind=slopes traj=1 mach=0.8 | Linear Curve Fits Between Metrics and Design Parameters (Traj #1) | 
+@table 3 kind=slopes traj=1 mach=0.8 | Linear Curve Fits Between Metrics and Design Parameters (Traj #1) |
 @note The Eidetics torsional slopes fit the sustained TA of Table 12 (0.307 recomputes), not the instantaneous one (0).
 @block section=metrics | { (% ΔMetric) / ( 1 % ΔDesign Parameter) }
 @columns tw_w_fixed=T/W (Wt = 20000 lbs); tw_thrust_fixed=T/W (Fn = const); ws_w_fixed=W/S (Wt = 20000 lbs); ws_s_fixed=W/S (S = 300 ft^2)
@@ -91,7 +92,7 @@ time | Time | - | -0.173  -0.815  0.568  0.765
 altitude | Altitude | - | 0.027  -0.057  0.082  0.050
 energy | Energy | - | 0.194  0.140  0.053  -0.153
 
-@table 4 kind=slopes traj=2 mach=0.4 | Linear Curve Fits Between Metrics and Design Parameters (Traj #2) | 
+@table 4 kind=slopes traj=2 mach=0.4 | Linear Curve Fits Between Metrics and Design Parameters (Traj #2) |
 @note The OCR text labels the bleed-rate row 'McAtee's Feed Rate'.
 @block section=metrics | { (% ΔMetric) / ( 1 % ΔDesign Parameter) }
 @columns tw_w_fixed=T/W (Wt = 20000 lbs); tw_thrust_fixed=T/W (Fn = const); ws_w_fixed=W/S (Wt = 20000 lbs); ws_s_fixed=W/S (S = 300 ft^2)
@@ -114,7 +115,7 @@ time | Time | - | -0.288  -0.423  0.154  0.365
 altitude | Altitude | - | 0.101  0.168  -0.067  -0.163
 energy | Energy | - | 0.194  0.059  0.134  -0.056
 
-@table 5 kind=slopes traj=3 mach=0.2728 | Linear Curve Fits Between Metrics and Design Parameters (Traj #3) | 
+@table 5 kind=slopes traj=3 mach=0.2728 | Linear Curve Fits Between Metrics and Design Parameters (Traj #3) |
 @block section=metrics | { (% ΔMetric) / ( 1 % ΔDesign Parameter) }
 @columns tw_w_fixed=T/W (Wt = 20000 lbs); tw_thrust_fixed=T/W (Fn = const); ws_w_fixed=W/S (Wt = 20000 lbs); ws_s_fixed=W/S (S = 300 ft^2)
 herbst_axial | Herbst's Axial Agility | - | 1.172  1.999  -0.817  -2.033
@@ -135,7 +136,7 @@ gamma | Gamma | - | -0.829  -0.829  0.0  0.745
 time | Time | - | -0.872  -0.872  0.0  0.769
 altitude | Altitude | - | 0.0514  0.0518  0.0  -0.0446
 
-@table 6 kind=slopes | Linear Curve Fits Between Metrics and Control Rates (Traj #1-3) | 
+@table 6 kind=slopes | Linear Curve Fits Between Metrics and Control Rates (Traj #1-3) |
 @note For trajectory 3 the two pitch rows appear swapped: Table 31's 1-s values fit to -2.263 and its 5-s values to -0.425. The power-rate column repeats the g-onset column for the Eidetics metrics.
 @block section=metrics | { (% ΔMetric) / ( 1 % ΔControl Rate) }
 @columns t1_g_onset=Trajectory #1 (G-onset Rate); t2_roll_rate=Trajectory #2 (Roll Rate); t3_g_onset=Trajectory #3 (G-onset Rate); t3_power_time=Trajectory #3 (Power Rate)

@@ -93,14 +93,14 @@ class ManeuverRunner:
         for j, seg in enumerate(segs):
             # A segment runs at least one step, so its own commands are in force first.
             mask = (segment_now == j) & ~self.done & (out.time_s > ctx.segment_start.time_s)
-            if not np.any(mask):
+            if not mask.any():
                 continue
             before = dict(ctx.timers)
             fired = seg.until(out, ctx) & mask
             # Hold timers advance only for the aircraft that fly this segment.
             for key, t in ctx.timers.items():
                 ctx.timers[key] = np.where(mask, t, before.get(key, 0.0))
-            if not np.any(fired):
+            if not fired.any():
                 continue
             for i in np.flatnonzero(np.ravel(fired)):
                 reason = seg.until.describe()
@@ -128,7 +128,7 @@ class ManeuverRunner:
         ctx = self.ctx
         for j, seg in enumerate(self.maneuver.segments):
             mask = self.segment == j
-            if not np.any(mask):
+            if not mask.any():
                 continue
             for prefix, law in (("roll", seg.roll), ("normal", seg.normal), ("power", seg.power)):
                 mode, value = law(out, ctx)
@@ -212,7 +212,7 @@ def fly(maneuver: Maneuver, aircraft: Aircraft, dt_s: float = 0.01, mach=None,
         cmd, ev = runner.update(out)
         events.extend(ev)
         end_step = np.where(runner.done & (end_step < 0), k, end_step)
-        if np.all(runner.done):
+        if runner.done.all():
             break
         state = sim.step(state, cmd)
         out = sim.outputs(state)

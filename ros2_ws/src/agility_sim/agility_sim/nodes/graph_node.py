@@ -108,6 +108,7 @@ class GraphNode(Node):
         self._ready_timer.cancel()
         self._ready_pub.publish(String(data=json.dumps(
             {"node": self.get_name(), "pid": os.getpid(), "ready": True})))
+        self.get_logger().info("ready: every endpoint matched its expected peers")
         self.on_ready()
 
     def _on_go(self, msg: UInt32) -> None:

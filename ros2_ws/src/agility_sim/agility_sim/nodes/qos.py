@@ -41,8 +41,10 @@ RUN_INFO = Topic("/agility/run_info", "std_msgs/msg/String", reliable(1, latched
 CLOCK = Topic("/clock", "rosgraph_msgs/msg/Clock", reliable(STATE_DEPTH))
 POSE = Topic("/agility/pose", "geometry_msgs/msg/PoseStamped", reliable(STATE_DEPTH))
 PATH = Topic("/agility/path", "nav_msgs/msg/Path", reliable(1000))
-# The control plane: not recorded (it carries process ids and wall-clock order).
-READY = Topic("/agility/ready", "std_msgs/msg/String", reliable(1, latched=True), False)
+# The control plane: not recorded (it carries process ids and wall-clock order). Every node
+# writes /agility/ready once; the reader's history must hold one sample per writer (a
+# keyless topic has one instance: with depth 1 a reader keeps only the latest writer's).
+READY = Topic("/agility/ready", "std_msgs/msg/String", reliable(100, latched=True), False)
 GO = Topic("/agility/go", "std_msgs/msg/UInt32", reliable(1, latched=True), False)
 
 TOPICS: dict[str, Topic] = {t.name: t for t in (

@@ -1,0 +1,78 @@
+"""The command line through the graph: ``agility fly MANEUVER --bag DIR --json`` and
+``agility replay BAG --json`` print the same ``metrics`` object as the headless run (to
+1e-9), and two graph runs of the same maneuver record identical bags apart from wall-clock
+fields (receive timestamps, recording start)."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+
+import pytest
+from test_graph_helpers import AGILITY, TMP, assert_json_metrics_agree, env
+
+MANEUVER = "loaded_roll"
+
+
+def agility(*args: str, timeout: float = 300) -> subprocess.CompletedProcess:
+    return subprocess.run([str(AGILITY), *args], capture_output=True, text=True,
+                          timeout=timeout, env=env())
+
+
+@pytest.fixture(scope="module")
+def headless_json():
+    p = agility("fly", MANEUVER, "--headless", "--json")
+    assert p.returncode == 0, p.stderr
+    return json.loads(p.stdout)
+
+
+@pytest.fixture(scope="module")
+def graph_json():
+    bag = TMP / "cli-fly"
+    p = agility("fly", MANEUVER, "--bag", str(bag), "--json")
+    assert p.returncode == 0, p.stderr
+    return json.loads(p.stdout), bag
+
+
+def test_fly_graph_json_matches_headless(headless_json, graph_json):
+    out, bag = graph_json
+    assert out["bag"] == str(bag) and out["graph_ok"] is True
+    assert_json_metrics_agree(headless_json["metrics"], out["metrics"], "fly --json")
+    for key in ("maneuver", "aircraft", "initial", "params", "dt_s", "completed",
+                "end_reason", "events", "trajectory"):
+        assert out[key] == headless_json[key], key
+
+
+def test_replay_json_matches_headless(headless_json, graph_json):
+    _, bag = graph_json
+    p = agility("replay", str(bag), "--json")
+    assert p.returncode == 0, p.stderr
+    out = json.loads(p.stdout)
+    assert_json_metrics_agree(headless_json["metrics"], out["metrics"], "replay --json")
+    assert out["trajectory"] == headless_json["trajectory"]
+
+
+def test_two_graph_runs_record_identical_bags(graph_json):
+    """Same messages on every topic, byte for byte; only wall-clock fields differ."""
+    from agility_metrics.bag import open_bag
+    from agility_metrics.graph.launcher import run_card
+    from agility_sim.maneuvers import build_maneuver
+    from agility_sim.nodes.card import entry_of
+
+    _, bag1 = graph_json
+    bag2 = TMP / "cli-fly-again"
+    result = run_card([entry_of(build_maneuver(MANEUVER))], "f99a", bag2)
+    assert result.ok, result.crashes
+    a, b = open_bag(bag1), open_bag(bag2)
+    assert a.topics == b.topics
+    for topic in a.topics:
+        ra = [m.raw for m in a.of(topic)]
+        rb = [m.raw for m in b.of(topic)]
+        assert len(ra) == len(rb), topic
+        # the metric nodes publish in their own order; within one node it is fixed
+        if topic in ("/agility/metrics", "/agility/metric"):
+            ra, rb = sorted(ra), sorted(rb)
+        assert ra == rb, f"{topic} differs between two runs"
+    assert a.custom_data["agility.run_info"] == b.custom_data["agility.run_info"]
+    ta = [m.log_time_ns for m in a.of("/agility/state")]
+    assert ta == sorted(ta)  # receive times, the only wall-clock field per message
