@@ -4,7 +4,7 @@ Measures, in one run on this machine:
 
 * headless, batched, ``--jobs`` processes: flying + measuring + recording (rosbag2) every
   run; also without bags, which gives the bag-writing cost per run;
-* headless one run at a time (a sample, scaled to the matrix): the gain from batching;
+* batching: the matrix's largest batch flown as one batch and one run at a time;
 * through the node graph (``agility_metrics.graph.launcher``, one graph per run, ``--jobs``
   in parallel, each in its own ROS domain): a sample of runs, scaled to the matrix
   (``--graph-full`` flies all 121); the overhead per run is the graph's wall time per run
@@ -30,7 +30,7 @@ import time
 from pathlib import Path
 
 from agility_metrics.study.driver import run_matrix
-from agility_metrics.study.headless import fly_one
+from agility_metrics.study.headless import fly_batch, fly_one, group_runs
 from agility_metrics.study.matrix import build_matrix
 from agility_metrics.study.reduce import load_results
 from agility_metrics.study.report import build_report
@@ -51,7 +51,6 @@ def main() -> int:
     ap.add_argument("--graph-sample", type=int, default=4, help="graph runs to time")
     ap.add_argument("--graph-full", action="store_true", help="fly all 121 through the graph")
     ap.add_argument("--skip-graph", action="store_true")
-    ap.add_argument("--single-sample", type=int, default=6, help="one-at-a-time runs to time")
     args = ap.parse_args()
     specs = build_matrix()
     n = len(specs)
@@ -71,15 +70,15 @@ def main() -> int:
               "jobs wall)")
 
         rng = random.Random(1)
-        sample = rng.sample(specs, min(args.single_sample, n))
-        single = {}
-        for s in sample:
-            f, dt = _timed(fly_one, s, ac)
-            single[s.run_id] = dt
-        mean_single = sum(single.values()) / len(single)
-        print(f"headless one at a time (sample {len(sample)}): {mean_single * 1e3:6.0f} ms/run "
-              f"-> {mean_single * n:6.1f} s for the matrix on 1 core; batching gain "
-              f"x{mean_single * n / (t_nobag * args.jobs):.1f} per core")
+        groups = group_runs(specs, 64)
+        big = max(groups, key=len)
+        _, t_big = _timed(fly_batch, big, ac)
+        one = [_timed(fly_one, s, ac)[1] for s in rng.sample(big, min(3, len(big)))]
+        t_one = sum(one) / len(one)
+        t_all = t_one * len(big)
+        print(f"batching: {len(groups)} batches for {n} runs (runs of different weights cannot "
+              f"share one); largest batch {len(big)} x {big[0].maneuver}: {t_big:5.2f} s "
+              f"batched vs {t_all:5.2f} s one at a time (x{t_all / t_big:.1f})")
 
         _, t_corr = _timed(lambda: build_report(load_results(work / "bags")[0], work / "out"))
         print(f"correlate (read bags, reduce, tables, charts, report): {t_corr:7.1f} s")

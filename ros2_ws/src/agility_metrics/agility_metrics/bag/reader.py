@@ -108,6 +108,15 @@ def _register(store: Typestore, msgtype: str, encoding: str, text: str, path: Pa
                                ) from None
 
 
+def _validate(store: Typestore, msgtype: str, topic: str, path: Path) -> None:
+    """Every type a topic needs (nested ones too) is defined."""
+    try:
+        store.generate_msgdef(msgtype, ros_version=2)
+    except Exception as exc:  # noqa: BLE001 - rosbags raises several kinds here
+        raise UnknownTypeError(path, f"topic {topic}: message type {msgtype!r} cannot be "
+                                     f"decoded ({exc})") from None
+
+
 def _read_complete(path: Path) -> Bag:
     from rosbags.highlevel import AnyReader
 
@@ -118,6 +127,7 @@ def _read_complete(path: Path) -> Bag:
                 if c.msgtype not in reader.typestore.fielddefs:
                     raise UnknownTypeError(path, f"unknown message type {c.msgtype!r} on "
                                                  f"{c.topic} (no definition embedded)")
+                _validate(reader.typestore, c.msgtype, c.topic, path)
                 topics[c.topic] = c.msgtype
             store = reader.typestore
             msgs = [BagMessage(c.topic, c.msgtype, int(t), bytes(raw))
@@ -155,6 +165,7 @@ def _read_stream(path: Path, mcap: Path) -> Bag:
                     if s is None:
                         raise UnknownTypeError(path, f"channel {rec.topic} has no schema")
                     _register(store, s.name, s.encoding, s.data.decode(errors="replace"), path)
+                    _validate(store, s.name, rec.topic, path)
                     channels[rec.id] = (rec.topic, s.name)
                 elif isinstance(rec, Message):
                     if rec.channel_id in channels:

@@ -4,7 +4,7 @@
     ./agility reduce OUT_DIR/fti_bag --channels .../foreign_bag_map.yaml --report OUT_DIR/r1
     ./agility reduce OUT_DIR/legacy.csv --channels .../foreign_csv_map.yaml --report OUT_DIR/r2
 
-The bag holds a combat cycle flown on the F-99A model, recorded as a foreign flight-test
+The bag holds a combat cycle (M 0.8) flown on the F-99A model, recorded as a foreign flight-test
 system would (fti_msgs types, English units, 20-50 Hz topics, one topic of unknown type);
 the CSV holds a loaded roll and a power transition as a legacy simulator would export them.
 """
@@ -13,8 +13,6 @@ from __future__ import annotations
 
 import sys
 from pathlib import Path
-
-import numpy as np
 
 from agility_metrics.reduction import synth
 
@@ -25,16 +23,15 @@ def main(argv: list[str] | None = None) -> int:
     args = sys.argv[1:] if argv is None else argv
     out = Path(args[0] if args else "examples_out")
     out.mkdir(parents=True, exist_ok=True)
-    h, _, _ = synth.flight("combat_cycle")
+    # each run gets 1 s of steady flight after it, as a real record would have
+    h, _, _ = synth.flight("combat_cycle", mach=0.8)
     bag = out / "fti_bag"
     if not bag.exists():
-        synth.write_foreign_bag(bag, h)
+        synth.write_foreign_bag(bag, synth.extend(h, 1.0))
     roll, _, _ = synth.flight("loaded_roll")
     power, _, _ = synth.flight("power_transition")
     # one legacy export holding two test points, 5 s apart
-    shift = roll["time_s"][-1] + 5.0
-    both = {k: np.concatenate([roll[k], power[k] + (shift if k == "time_s" else 0.0)])
-            for k in roll}
+    both = synth.concatenate([synth.extend(roll, 1.0), synth.extend(power, 1.0)], gap_s=5.0)
     synth.write_foreign_csv(out / "legacy.csv", both)
     print(f"{bag}  (map: {HERE / 'foreign_bag_map.yaml'})")
     print(f"{out / 'legacy.csv'}  (map: {HERE / 'foreign_csv_map.yaml'})")
