@@ -8,6 +8,7 @@ reports the reason (exit code 1: the maneuver did not complete; no traceback).
 
 from __future__ import annotations
 
+import csv
 import json
 import math
 import pathlib
@@ -116,7 +117,7 @@ def test_malformed_command_is_rejected_not_flown(f99a):
 def _fly_json(args):
     proc = subprocess.run([str(AGILITY), "fly", *args, "--headless", "--json"],
                           capture_output=True, text=True, timeout=300)
-    assert "Traceback" not in proc.stderr
+    assert proc.stderr == ""  # no traceback, and no warnings either
     return proc.returncode, json.loads(proc.stdout)
 
 
@@ -133,9 +134,33 @@ def test_cli_mach_limit(tmp_path):
     assert 0.84 < d["trajectory"]["mach"] < 0.85
 
 
-def test_cli_ground():
-    """A -60 deg pitch capture from 1,000 ft reaches the ground."""
-    rc, d = _fly_json(["pitch_capture", "--alt-ft", "1000", "--set", "pitch_change_deg=-60"])
+def test_cli_ground(tmp_path):
+    """A -60 deg pitch capture from 1,000 ft reaches the ground. The time history keeps one
+    row per step: the last is the last valid state, carrying the end flags."""
+    path = tmp_path / "dive.csv"
+    rc, d = _fly_json(["pitch_capture", "--alt-ft", "1000", "--set", "pitch_change_deg=-60",
+                       "--csv", str(path)])
     assert rc == 1
     assert d["completed"] is False and d["end_reason"] == "ground reached"
     assert 0.0 < d["trajectory"]["altitude_m"] < 15.0
+    with open(path, newline="") as f:
+        rows = list(csv.DictReader(f))
+    t = np.array([float(r["time_s"]) for r in rows])
+    np.testing.assert_allclose(np.diff(t), 0.01, rtol=1e-9)
+    flags = [int(float(r["flags"])) for r in rows]
+    assert flags[-1] & FLAG_GROUND and flags[-1] & FLAG_ENDED
+    assert not any(f & FLAG_ENDED for f in flags[:-1])
+    assert float(rows[-1]["altitude_m"]) == pytest.approx(d["trajectory"]["altitude_m"])
+
+
+def test_history_of_an_ended_batch_member(f99a):
+    """In a batch, the member that hits the ground has one row per step up to its end."""
+    from agility_sim.maneuvers import build_maneuver, fly
+
+    man = build_maneuver("pitch_capture", {"pitch_change_deg": -60.0})
+    run = fly(man, f99a, mach=np.array([0.4, 0.4]), altitude_ft=np.array([1000.0, 20000.0]))
+    low, high = run.single(0), run.single(1)
+    assert run.reason[0] == "ground reached" and run.completed[1]
+    for h in (low, high):
+        assert np.all(np.diff(h["time_s"]) > 0)
+    assert int(low["flags"][-1]) & FLAG_GROUND

@@ -1,5 +1,7 @@
 """Bad bag input to ``agility replay``: not a bag, truncated, unknown types. Each gets one
-line on stderr naming the path, exit code 2, and no traceback."""
+line on stderr naming the path, exit code 2, and no traceback. Most cases call the command
+line in this process (its start-up is slow on a loaded 2-core machine); two run it as a
+real process."""
 
 from __future__ import annotations
 
@@ -13,9 +15,26 @@ from test_graph_helpers import AGILITY, env
 REFERENCE = Path(__file__).resolve().parents[1] / "bags" / "reference" / "loaded_roll"
 
 
-def replay(path: Path, *extra: str) -> subprocess.CompletedProcess:
+def replay_process(path: Path, *extra: str) -> subprocess.CompletedProcess:
     return subprocess.run([str(AGILITY), "replay", str(path), *extra], capture_output=True,
-                          text=True, env=env(), timeout=120)
+                          text=True, env=env(), timeout=300)
+
+
+def replay(path: Path, *extra: str) -> subprocess.CompletedProcess:
+    """``agility replay`` in this process: (exit code, stdout, stderr) as a process would."""
+    import contextlib
+    import io
+
+    from agility_metrics.cli.main import main
+
+    out, err = io.StringIO(), io.StringIO()
+    with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):
+        try:
+            code = main(["replay", str(path), *extra])
+        except SystemExit as exc:
+            code = exc.code
+    return subprocess.CompletedProcess(["agility", "replay"], code, out.getvalue(),
+                                       err.getvalue())
 
 
 def assert_one_line_error(p: subprocess.CompletedProcess, *words: str) -> None:
@@ -65,7 +84,11 @@ def test_truncated_bag(tmp_path):
     mcap = next(bag.glob("*.mcap"))
     data = mcap.read_bytes()
     mcap.write_bytes(data[: len(data) // 2])
-    assert_one_line_error(replay(bag), str(bag), "truncated", "--recover")
+    assert_one_line_error(replay_process(bag), str(bag), "truncated", "--recover")
+
+
+def test_missing_bag_as_a_process(tmp_path):
+    assert_one_line_error(replay_process(tmp_path / "nothing", "--json"), "no such file")
 
 
 def test_truncated_bag_without_a_complete_maneuver_is_refused_on_recover(tmp_path):
@@ -105,8 +128,3 @@ def test_bag_without_run_description(tmp_path):
 
 def test_bad_rate_is_a_usage_error():
     assert_one_line_error(replay(REFERENCE, "--rate", "-1"), "--rate")
-
-
-def test_bad_input_never_leaves_tracebacks_in_replay_json(tmp_path):
-    p = replay(tmp_path / "nothing", "--json")
-    assert p.returncode == 2 and p.stdout == ""

@@ -110,6 +110,6 @@ def test_flight_dynamics_node_rejects_malformed_commands():
         assert all(math.isfinite(v) for v in values), f"step {k} holds a non-finite value"
         assert bool(s.flags & REJECTED) == (k - 1 in schedule), f"step {k}: flags {s.flags}"
     text = (TMP / "fd-malformed.log").read_text()
-    lines = [x for x in text.splitlines() if "malformed command" in x]
+    lines = [x for x in text.splitlines() if "malformed command clamped" in x]
     assert len(lines) == len(schedule), text
     assert "roll_value=nan" in text and "roll_mode=7" in text and "power_value=5.0" in text

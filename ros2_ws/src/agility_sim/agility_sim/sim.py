@@ -189,12 +189,11 @@ class Simulation:
         else:
             rho, sos, mach, coef, c_aero = air
         t, fuel, c_prop = propulsion.thrust(ac, h, mach, thr, self.design.thrust_scale)
-        qs = (0.5 * rho * v * v) * self.wing_area_m2
-        lift_limit = coef[1] * qs / w
+        q = 0.5 * rho * v * v
+        lift_limit = coef[1] * (q * self.wing_area_m2) / w
         n = np.minimum(np.maximum(n, np.maximum(ac.load_factor_min, -lift_limit)),
                        np.minimum(ac.load_factor_max, lift_limit))
-        aero = aerodynamics.trim_coefficients(coef, c_aero, qs / self.wing_area_m2, n, w, sb,
-                                              self.wing_area_m2)
+        aero = aerodynamics.trim_coefficients(coef, c_aero, q, n, w, sb, self.wing_area_m2)
         rates = derivatives(v, gam, psi, w, None, n, t, aero.drag_n, aero.angle_of_attack_rad,
                             fuel, bank_cos_sin=bank_cos_sin)
         return rates, c_aero | c_prop

@@ -188,11 +188,21 @@ class FlightRun:
     reason: list[str]  #: end or abort reason, per aircraft
 
     def single(self, i: int = 0) -> dict[str, np.ndarray]:
-        """The time history of aircraft ``i``, cut at its end step."""
+        """The time history of aircraft ``i``, cut at its end step: one row per step.
+
+        A run ended by a limit (Mach, ground, speed) does not take its last step, so the
+        history holds its last valid state twice, as flown and with the end flags; only
+        the flagged row is kept, and the times stay strictly increasing.
+        """
         k = int(np.ravel(self.end_step)[i]) + 1
         if np.ndim(self.end_step) == 0:
-            return {f: v[:k] for f, v in self.history.items()}
-        return {f: v[:k, i] for f, v in self.history.items()}
+            h = {f: v[:k] for f, v in self.history.items()}
+        else:
+            h = {f: v[:k, i] for f, v in self.history.items()}
+        t = h["time_s"]
+        if len(t) >= 2 and t[-1] == t[-2]:
+            h = {f: np.delete(v, -2, axis=0) for f, v in h.items()}
+        return h
 
     def events_of(self, i: int = 0) -> list[Event]:
         return [e for e in self.events if e.index == i]

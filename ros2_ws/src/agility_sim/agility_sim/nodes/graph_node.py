@@ -11,6 +11,7 @@ sources (flight_dynamics, player) with ``wait_for_go`` wait for it.
 
 from __future__ import annotations
 
+import faulthandler
 import json
 import os
 import signal
@@ -177,6 +178,10 @@ def run_node(factory: Callable[[], GraphNode], args: list[str] | None = None) ->
     SIGINT and SIGTERM request an orderly stop: the loop ends, the node flushes (the recorder
     drains and closes its bag), then it is destroyed.
     """
+    try:  # `kill -USR1 <pid>` dumps the stacks to the log (for nodes that never get ready)
+        faulthandler.register(signal.SIGUSR1, all_threads=True)
+    except (OSError, ValueError, AttributeError):
+        pass
     rclpy.init(args=args, signal_handler_options=SignalHandlerOptions.NO)
     node: GraphNode | None = None
     code = 0
