@@ -196,5 +196,5 @@ def test_killed_writer_leaves_closed_chunks_readable(tmp_path):
     got = [x.data for x in b.decoded("/chatter")]
     # all closed chunks (about 4 KiB each) survive; at most the open chunk is lost
     assert 800 < len(got) <= 1000
-    assert got == ["%04d" % k for k in range(len(got))]
+    assert got == [f"{k:04d}" for k in range(len(got))]
     assert os.path.getsize(next(bag.glob("*.mcap"))) > 0

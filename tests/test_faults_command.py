@@ -61,13 +61,12 @@ def test_good_command_is_not_flagged():
 def test_flight_dynamics_node_rejects_malformed_commands():
     """A pilot sends good and bad commands to the real node (lockstep, standalone)."""
     import rclpy
+    from agility_metrics.graph.launcher import executable
     from agility_msgs.msg import AircraftState, PilotCommand
     from agility_sim.nodes.qos import COMMAND, STATE
     from rclpy.context import Context
     from rclpy.executors import SingleThreadedExecutor
     from rclpy.signals import SignalHandlerOptions
-
-    from agility_metrics.graph.launcher import executable
 
     schedule = {3: BAD["nan roll"], 4: BAD["power out of range"], 5: BAD["unknown roll mode"],
                 6: BAD["inf load factor"], 7: BAD["speedbrake out of range"]}

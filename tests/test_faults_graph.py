@@ -95,12 +95,11 @@ def test_killed_recorder_bag_is_readable_to_its_last_chunk(killed_recorder):
 
 def test_killed_recorder_bag_read_independently_by_mcap(killed_recorder):
     """The mcap library's stream reader decodes the same messages (mcap_ros2)."""
+    from agility_metrics.bag import open_bag
     from mcap.exceptions import McapError
     from mcap.records import Channel, Message, Schema
     from mcap.stream_reader import StreamReader
     from mcap_ros2.decoder import DecoderFactory
-
-    from agility_metrics.bag import open_bag
 
     _, bag = killed_recorder
     schemas, channels, states = {}, {}, []

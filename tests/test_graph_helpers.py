@@ -28,14 +28,13 @@ def library_card():
     return [CardEntry(name) for name in MANEUVERS]
 
 
-@functools.lru_cache(maxsize=None)
+@functools.cache
 def headless(name: str, overrides: tuple = (), mach=None, altitude_ft=None, dt_s=0.01):
     """(history, events, metrics) of the headless core for one maneuver."""
+    from agility_metrics.maneuver_metrics import compute_maneuver_metrics, metric_context
     from agility_sim.aircraft import load_aircraft
     from agility_sim.maneuvers import build_maneuver, fly
     from agility_sim.nodes.convert import event_dicts
-
-    from agility_metrics.maneuver_metrics import compute_maneuver_metrics, metric_context
 
     ac = load_aircraft("f99a")
     man = build_maneuver(name, dict(overrides), mach=mach, altitude_ft=altitude_ft)
@@ -94,7 +93,7 @@ def env() -> dict:
     return dict(os.environ)
 
 
-@functools.lru_cache(maxsize=None)
+@functools.cache
 def card_run():
     """One graph run of the whole library card, recorded (shared by several tests)."""
     from agility_metrics.graph.launcher import run_card
@@ -104,7 +103,7 @@ def card_run():
     return result, bag
 
 
-@functools.lru_cache(maxsize=None)
+@functools.cache
 def card_replay():
     """The replay of :func:`card_run`'s bag (as fast as possible)."""
     from agility_metrics.graph.launcher import replay

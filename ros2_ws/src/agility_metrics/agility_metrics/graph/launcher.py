@@ -409,7 +409,7 @@ class Graph:
 
 # ---- building graphs --------------------------------------------------------------------
 def utc_stamp() -> str:
-    return datetime.datetime.now(datetime.timezone.utc).strftime("%Y%m%dT%H%M%SZ")
+    return datetime.datetime.now(datetime.UTC).strftime("%Y%m%dT%H%M%SZ")
 
 
 def project_root() -> Path:
@@ -532,6 +532,11 @@ def fly_graph(args, ac, man) -> int:
     if result.interrupted:
         return 130
     summaries = summaries_from_bag(bag, result, recover=not result.ok)
+    if getattr(args, "csv", None) and summaries:
+        from agility_metrics.bag.reader import open_bag, read_run
+        from agility_metrics.cli.fly_cmd import write_csv
+
+        write_csv(args.csv, read_run(open_bag(bag, recover=not result.ok))[0].history)
     if args.json:
         out = summaries[0] if summaries else {"maneuver": man.name, "completed": False}
         out["bag"] = str(bag)

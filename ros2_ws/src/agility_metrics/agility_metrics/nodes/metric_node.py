@@ -83,6 +83,9 @@ class MetricNode(GraphNode):
         self.next_herbst_s = 0.0
         self.enable_sim_time()
 
+    def waiting_for(self) -> str:
+        return "" if self.info is not None else "the run description on /agility/run_info"
+
     # -- input -----------------------------------------------------------------------------
     def on_run_info(self, msg: String) -> None:
         self.info = json.loads(msg.data)

@@ -3,11 +3,11 @@
 Messages are published still serialized, in recorded order. Timing is the recorded one
 (receive times) scaled by ``rate`` (2.0 = twice as fast), or with ``rate`` 0 as fast as the
 subscribers take it: reliable, deep histories, and a wait for every subscriber's
-acknowledgement every ``ack_every`` messages and at the end of each maneuver (the launcher
-releases the next maneuver only once the metric nodes have published the previous one's). The run is replayed maneuver by maneuver:
-with ``wait_for_go`` the player starts maneuver i only when the launcher releases it. The
-latched run description is published first. ``skip_topics`` are not replayed (the
-launcher skips the recorded metrics, which the metric nodes recompute).
+acknowledgement every ``ack_every`` messages and at the end of each maneuver. The run is
+replayed maneuver by maneuver: with ``wait_for_go`` the player starts maneuver i only when
+the launcher releases it (which it does once the metric nodes have published maneuver
+i - 1's metrics). The latched run description is published first. ``skip_topics`` are not
+replayed (the launcher skips the recorded metrics, which the metric nodes recompute).
 
 Parameters: bag, rate, recover (read a truncated bag up to its last complete chunk),
 skip_topics, ack_every, and the handshake parameters.
@@ -18,7 +18,16 @@ from __future__ import annotations
 import time
 
 from agility_sim.nodes.graph_node import GraphNode, run_node
-from agility_sim.nodes.qos import RUN_INFO, STATE, TOPICS, Topic, message_class, topic_qos
+from agility_sim.nodes.qos import (
+    COMMAND,
+    EVENT,
+    RUN_INFO,
+    STATE,
+    TOPICS,
+    Topic,
+    message_class,
+    topic_qos,
+)
 from rclpy.duration import Duration
 
 from agility_metrics.bag.reader import open_bag
@@ -57,22 +66,24 @@ class Player(GraphNode):
                                f"{len(self.segments)} maneuver(s), rate {self.rate:g}")
 
     def split(self, bag) -> list[list]:
-        """The messages per maneuver: a segment starts at the first state of its maneuver."""
-        segments: list[list] = [[]]
+        """The messages per maneuver, in recorded order. States, commands and events go to
+        their own maneuver (by maneuver_index); the others to the maneuver being flown."""
+        indexed = {STATE.name, COMMAND.name, EVENT.name}
+        segments: dict[int, list] = {}
         current = 0
-        info = [m for m in bag.messages if m.topic == RUN_INFO.name]
         for m in bag.messages:
             if m.topic not in self.pubs or m.topic == RUN_INFO.name:
                 continue
-            if m.topic == STATE.name:
+            if m.topic in indexed:
                 i = int(bag.decode(m).maneuver_index)
-                if i > current:
-                    current = i
-                    segments.append([])
-            segments[-1].append(m)
+                current = max(current, i)
+            else:
+                i = current
+            segments.setdefault(i, []).append(m)
+        info = [m for m in bag.messages if m.topic == RUN_INFO.name]
         if info and RUN_INFO.name in self.pubs:
             self.pubs[RUN_INFO.name].publish(info[-1].raw)
-        return [s for s in segments if s]
+        return [segments[i] for i in sorted(segments)]
 
     def spin_step(self, executor) -> None:
         if self.finished or not self.playing:

@@ -31,7 +31,7 @@ DEFAULT_TOPICS = [f"{t.name}={t.type}" for t in RECORDED]
 
 
 def utc_stamp() -> str:
-    return datetime.datetime.now(datetime.timezone.utc).strftime("%Y%m%dT%H%M%SZ")
+    return datetime.datetime.now(datetime.UTC).strftime("%Y%m%dT%H%M%SZ")
 
 
 class Recorder(GraphNode):
@@ -44,7 +44,7 @@ class Recorder(GraphNode):
         chunk_size = int(self.param("chunk_size_bytes", CHUNK_SIZE))
         chunk_period = float(self.param("chunk_period_s", CHUNK_PERIOD_S))
         self.writer = BagWriter(bag, chunk_size, chunk_period)
-        self.started_utc = datetime.datetime.now(datetime.timezone.utc).isoformat()
+        self.started_utc = datetime.datetime.now(datetime.UTC).isoformat()
         self.run_info = ""
         self.received = 0
         for entry in topics:

@@ -39,6 +39,7 @@ from agility_sim.nodes.qos import CLOCK, COMMAND, EVENT, PATH, POSE, RUN_INFO, S
 from agility_sim.state import FLAG_COMMAND_REJECTED
 
 MODES = ("lockstep", "realtime")
+SLEEP_WINDOW_S = 0.002  #: realtime: the last part of a period is slept, not spun
 DEFAULT_CARD = [encode_entry(CardEntry("combat_cycle"))]
 
 
@@ -211,10 +212,13 @@ class FlightDynamics(GraphNode):
             executor.spin_once(timeout_sec=0.1)
             return
         remaining = self.deadline - time.monotonic()
+        if remaining > SLEEP_WINDOW_S:  # serve callbacks until just before the deadline
+            executor.spin_once(timeout_sec=min(remaining - SLEEP_WINDOW_S, 0.1))
+            return
+        executor.spin_once(timeout_sec=0.0)  # a command that is already there
+        remaining = self.deadline - time.monotonic()
         if remaining > 0:
-            executor.spin_once(timeout_sec=min(remaining, 0.1))
-            if time.monotonic() < self.deadline:
-                return
+            time.sleep(remaining)  # then sleep to the deadline: less jitter than a wait set
         self.realtime_step()
 
     def realtime_step(self) -> None:
@@ -239,7 +243,8 @@ class FlightDynamics(GraphNode):
         self.advance(cmd)
 
     def report(self) -> None:
-        msg = f"run complete: {self.published} states published, {self.rejected} malformed commands"
+        msg = (f"run complete: {self.published} states published, {self.rejected} malformed "
+               "commands")
         if self.mode == "realtime" and self.periods:
             jit = np.abs(np.array(self.periods) - self.dt_s) * 1e6
             msg += (f"; realtime: {len(jit)} periods, {self.late} late commands, jitter "

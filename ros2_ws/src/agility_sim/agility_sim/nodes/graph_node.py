@@ -47,6 +47,11 @@ class GraphNode(Node):
     def __init__(self, name: str, default_subscribers: dict[str, int] | None = None,
                  default_publishers: dict[str, int] | None = None,
                  batch_period_s: float = 0.0, **kwargs) -> None:
+        # The nodes read their parameters once, at start. Without the six parameter services
+        # each executor round is a few hundred microseconds shorter (the lockstep's critical
+        # path); AGILITY_PARAMETER_SERVICES=1 brings them back for `ros2 param`.
+        kwargs.setdefault("start_parameter_services",
+                          os.environ.get("AGILITY_PARAMETER_SERVICES", "0") == "1")
         super().__init__(name, **kwargs)
         ds = [f"{k}={v}" for k, v in (default_subscribers or {}).items()] or [""]
         dp = [f"{k}={v}" for k, v in (default_publishers or {}).items()] or [""]
@@ -99,6 +104,8 @@ class GraphNode(Node):
         if self.ready:
             return
         missing = self.unmatched()
+        if not missing and (own := self.waiting_for()):
+            missing = [own]
         if missing:
             now = time.monotonic()
             if now - self._waiting_since > 5.0:
@@ -106,7 +113,7 @@ class GraphNode(Node):
                 self.get_logger().info("waiting for discovery: " + ", ".join(missing))
             return
         self.ready = True
-        self._ready_timer.cancel()
+        self.destroy_timer(self._ready_timer)  # out of the wait set for good
         self._ready_pub.publish(String(data=json.dumps(
             {"node": self.get_name(), "pid": os.getpid(), "ready": True})))
         self.get_logger().info("ready: every endpoint matched its expected peers")
@@ -120,6 +127,10 @@ class GraphNode(Node):
     def released(self, maneuver_index: int) -> bool:
         """May maneuver ``maneuver_index`` start (handshake done, or no launcher)?"""
         return self.ready and (not self.wait_for_go or self.go_index >= maneuver_index)
+
+    def waiting_for(self) -> str:
+        """What else the node needs before it reports ready ('' = nothing)."""
+        return ""
 
     def on_ready(self) -> None:
         """Called once when the node becomes ready."""
