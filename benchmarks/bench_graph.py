@@ -139,18 +139,18 @@ def core_step_s(maneuver: str) -> tuple[float, int]:
     return (time.perf_counter() - t) / steps, steps
 
 
-def _flight_rate(log: Path) -> tuple[float, int]:
-    """Steps/s of the flight, from the flight-dynamics log (start and end lines)."""
-    t0 = t1 = None
-    steps = 0
-    for line in log.read_text().splitlines():
-        m = re.search(r"\[(\d+\.\d+)\]", line)
-        if "maneuver 0:" in line:
-            t0 = float(m.group(1))
-        elif "ended at step" in line and t1 is None:
-            t1 = float(m.group(1))
-            steps = int(re.search(r"step (\d+)", line).group(1))
-    return steps / (t1 - t0), steps
+def _flight_rate(log_dir: Path) -> tuple[float, int]:
+    """Steps/s of the flight: from the flight-dynamics node's start of the maneuver to the
+    pilot's end of it (both logged with wall-clock stamps)."""
+    def stamp(line: str) -> float:
+        return float(re.search(r"\[(\d+\.\d+)\]", line).group(1))
+
+    t0 = next(stamp(x) for x in (log_dir / "flight_dynamics.log").read_text().splitlines()
+              if "maneuver 0:" in x)
+    end = next(x for x in (log_dir / "maneuver_script.log").read_text().splitlines()
+               if "ended at step" in x)
+    steps = int(re.search(r"ended at step (\d+)", end).group(1))
+    return steps / (stamp(end) - t0), steps
 
 
 def graph_rate(maneuver: str, full: bool, tmp: Path) -> float:
@@ -163,7 +163,7 @@ def graph_rate(maneuver: str, full: bool, tmp: Path) -> float:
                    log_dir=tmp / f"{name}.log")
     if not res.ok:
         raise RuntimeError(f"graph run failed: {res.crashes} {res.missing}")
-    return _flight_rate(tmp / f"{name}.log" / "flight_dynamics.log")[0]
+    return _flight_rate(tmp / f"{name}.log")[0]
 
 
 def realtime_jitter(seconds: float, full: bool, tmp: Path) -> dict:

@@ -1,7 +1,7 @@
 """The command line through the graph: ``agility fly MANEUVER --bag DIR --json`` and
 ``agility replay BAG --json`` print the same ``metrics`` object as the headless run (to
 1e-9), and two graph runs of the same maneuver record identical bags apart from wall-clock
-fields (receive timestamps, recording start)."""
+fields (receive timestamps, recording start): every message equal, field for field."""
 
 from __future__ import annotations
 
@@ -52,8 +52,25 @@ def test_replay_json_matches_headless(headless_json, graph_json):
     assert out["trajectory"] == headless_json["trajectory"]
 
 
+def canonical(msg):
+    """A message as nested tuples, floats by their bits (NaN == NaN). Raw CDR bytes are not
+    compared: the serializer leaves alignment padding uninitialised."""
+    import dataclasses
+    import struct
+
+    import numpy as np
+
+    if dataclasses.is_dataclass(msg):
+        return tuple(canonical(getattr(msg, f.name)) for f in dataclasses.fields(msg))
+    if isinstance(msg, float):
+        return struct.pack("<d", msg)
+    if isinstance(msg, (list, tuple, np.ndarray)):
+        return tuple(canonical(x) for x in msg)
+    return msg
+
+
 def test_two_graph_runs_record_identical_bags(graph_json):
-    """Same messages on every topic, byte for byte; only wall-clock fields differ."""
+    """Same messages on every topic, field for field; only wall-clock fields differ."""
     from agility_metrics.bag import open_bag
     from agility_metrics.graph.launcher import run_card
     from agility_sim.maneuvers import build_maneuver
@@ -66,13 +83,13 @@ def test_two_graph_runs_record_identical_bags(graph_json):
     a, b = open_bag(bag1), open_bag(bag2)
     assert a.topics == b.topics
     for topic in a.topics:
-        ra = [m.raw for m in a.of(topic)]
-        rb = [m.raw for m in b.of(topic)]
-        assert len(ra) == len(rb), topic
+        ma = [canonical(m) for m in a.decoded(topic)]
+        mb = [canonical(m) for m in b.decoded(topic)]
+        assert len(ma) == len(mb), topic
         # the metric nodes publish in their own order; within one node it is fixed
         if topic in ("/agility/metrics", "/agility/metric"):
-            ra, rb = sorted(ra), sorted(rb)
-        assert ra == rb, f"{topic} differs between two runs"
+            ma, mb = sorted(ma), sorted(mb)
+        assert ma == mb, f"{topic} differs between two runs"
     assert a.custom_data["agility.run_info"] == b.custom_data["agility.run_info"]
     ta = [m.log_time_ns for m in a.of("/agility/state")]
     assert ta == sorted(ta)  # receive times, the only wall-clock field per message

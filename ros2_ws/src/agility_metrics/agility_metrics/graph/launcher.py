@@ -198,7 +198,8 @@ class Graph:
                  bag: Path | None = None, quiet: bool = False,
                  on_event: Callable[[object], None] | None = None,
                  on_metrics: Callable[[object], None] | None = None,
-                 discovery_timeout_s: float = 90.0, collect_timeout_s: float = 120.0) -> None:
+                 discovery_timeout_s: float = 90.0, collect_timeout_s: float = 120.0,
+                 stall_timeout_s: float = 180.0) -> None:
         self.specs = specs
         self.n = n_maneuvers
         self.log_dir = Path(log_dir)
@@ -208,6 +209,8 @@ class Graph:
         self.on_metrics = on_metrics
         self.discovery_timeout_s = discovery_timeout_s
         self.collect_timeout_s = collect_timeout_s
+        self.stall_timeout_s = stall_timeout_s
+        self.progress = time.monotonic()  #: wall time of the last sign of progress
         self.procs: dict[str, Proc] = {}
         self.ready: dict[str, int] = {}  #: node -> pid that reported ready
         self.result = GraphResult(bag, self.log_dir, n_maneuvers)
@@ -286,6 +289,13 @@ class Graph:
         self.node.create_subscription(ManeuverEvent, EVENT.name, self._on_event, EVENT.qos)
         self.node.create_subscription(AgilityMetricArray, METRICS.name, self._on_array,
                                       METRICS.qos)
+        from rclpy.qos import QoSProfile, ReliabilityPolicy
+        from rosgraph_msgs.msg import Clock
+
+        # progress watchdog: the latest /clock only (best effort, depth 1: cheap)
+        self.node.create_subscription(
+            Clock, CLOCK.name, self._on_clock,
+            QoSProfile(depth=1, reliability=ReliabilityPolicy.BEST_EFFORT))
         from rclpy.executors import SingleThreadedExecutor
 
         self.executor = SingleThreadedExecutor(context=self.context)
@@ -301,11 +311,22 @@ class Graph:
         finally:
             rclpy.try_shutdown(context=self.context)
 
+    def _on_clock(self, msg) -> None:
+        self.progress = time.monotonic()
+
+    def _stalled(self, i: int) -> bool:
+        if time.monotonic() - self.progress < self.stall_timeout_s:
+            return False
+        self.result.crashes.append(f"maneuver {i} stalled: no progress for "
+                                   f"{self.stall_timeout_s:g} s")
+        return True
+
     def _on_ready(self, msg) -> None:
         d = json.loads(msg.data)
         self.ready[str(d["node"])] = int(d["pid"])
 
     def _on_event(self, msg) -> None:
+        self.progress = time.monotonic()
         self.result.events.setdefault(int(msg.maneuver_index), []).append(msg)
         if self.on_event:
             self.on_event(msg)
@@ -368,9 +389,10 @@ class Graph:
                     return
             self.responsible[i] = set(metric_nodes)
             self.go_pub.publish(self.UInt32(data=i))
+            self.progress = time.monotonic()
             while not any(int(e.event) in (3, 4) for e in self.result.events.get(i, [])):
                 self._spin()
-                if not self._check_procs(i):
+                if not self._check_procs(i) or self._stalled(i):
                     return
             t_end = time.monotonic()
             while not self.responsible[i] <= set(self.result.arrays.get(i, {})):

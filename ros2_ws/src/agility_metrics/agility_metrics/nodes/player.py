@@ -109,7 +109,12 @@ class Player(GraphNode):
             if self.position >= len(seg):
                 self.wait_acked()
                 self.playing = False
+                self.get_logger().info(f"maneuver {self.segment}: {len(seg)} messages in "
+                                       f"{time.monotonic() - self.t_wall0:.3f} s")
                 self.segment += 1
+                if self.segment >= len(self.segments):
+                    self.finished = True
+                    self.get_logger().info(f"replay complete: {self.sent} messages")
                 return
             m = seg[self.position]
             if self.rate > 0:

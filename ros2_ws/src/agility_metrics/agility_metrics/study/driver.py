@@ -25,8 +25,10 @@ from agility_metrics.study.records import RunRecord, is_finished, write_record
 DOMAIN_RANGE = range(1, 102)
 
 
-#: graph attempts per run (a discovery timeout is retried in another domain)
+#: graph attempts per run (a graph-level failure is retried in another domain)
 GRAPH_ATTEMPTS = 2
+#: reasons of graph-level failures (launcher crash/missing reports; graphrun's wording)
+TRANSIENT = ("discovery", "node ", "metrics missing", "no bag recorded", "interrupted")
 
 
 def worker_domains(jobs: int, seed: int | None = None) -> list[int]:
@@ -118,10 +120,11 @@ def graph_worker(spec: RunSpec, aircraft_name: str, bags: str, dt_s: float,
                 rec = graphrun.fly_spec(spec, aircraft_name, Path(bags), dt_s)
             except Exception as exc:  # noqa: BLE001
                 rec = _failed(spec, aircraft_name, "graph", f"{type(exc).__name__}: {exc}")
-            if rec.status != "failed" or "discovery" not in rec.reason:
+            if rec.status != "failed" or not rec.reason.startswith(TRANSIENT):
                 break
-            # a discovery timeout is transient (load, or another graph in the domain):
-            # try once more in another domain
+            # a graph-level failure (discovery timeout under load or another graph in the
+            # domain, a node that crashed or would not stop) is tried once more, in another
+            # domain; a failure of the run itself (bad parameters) is not
             os.environ["ROS_DOMAIN_ID"] = str(worker_domains(1, seed=domain * 7 + attempt)[0])
     finally:
         for k, v in saved.items():

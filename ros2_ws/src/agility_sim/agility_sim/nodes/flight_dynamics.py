@@ -9,7 +9,8 @@ the card starts from its own initial condition, with the run time (header stamps
 continuing monotonically.
 
 Parameters: aircraft (bundled name or YAML path), maneuvers (card entries, JSON), dt_s,
-mode, path_pose_period_s, path_period_s, software_version, and the handshake parameters.
+mode, clock_period_s and pose_period_s (sim-time periods of /clock and the pose; 0 = every
+step), path_pose_period_s, path_period_s, software_version, and the handshake parameters.
 """
 
 from __future__ import annotations
@@ -79,6 +80,8 @@ class FlightDynamics(GraphNode):
         self.mode = str(self.param("mode", "lockstep"))
         if self.mode not in MODES:
             raise ValueError(f"parameter mode={self.mode!r}: allowed {', '.join(MODES)}")
+        self.clock_period_s = float(self.param("clock_period_s", 0.0))
+        self.pose_period_s = float(self.param("pose_period_s", 0.0))
         self.path_pose_period_s = float(self.param("path_pose_period_s", 0.1))
         self.path_period_s = float(self.param("path_period_s", 1.0))
         version = str(self.param("software_version", ""))
@@ -104,6 +107,8 @@ class FlightDynamics(GraphNode):
         self.path = Path()
         self.next_path_pose_s = 0.0
         self.next_path_pub_s = 0.0
+        self.next_clock_s = 0.0
+        self.next_pose_s = 0.0
         self.latest_cmd: PilotCommand | None = None
         self.deadline = 0.0
         self.last_step_time: float | None = None
@@ -138,6 +143,8 @@ class FlightDynamics(GraphNode):
         self.path.header.frame_id = "map"
         self.next_path_pose_s = 0.0
         self.next_path_pub_s = 0.0
+        self.next_clock_s = 0.0
+        self.next_pose_s = 0.0
         self.get_logger().info(f"maneuver {nxt}: {man.name} at M {man.mach:g}, "
                                f"{man.altitude_ft:,.0f} ft")
         self.publish_state()
@@ -192,13 +199,18 @@ class FlightDynamics(GraphNode):
         self.end_stamp_ns = stamp
         self.state_pub.publish(state_msg(out, self.index, self.step, stamp))  # critical path
         self.published += 1
-        self.clock_pub.publish(Clock(clock=ns_to_time(stamp)))
-        pose = pose_of(out, stamp)
-        self.pose_pub.publish(pose)
+        if t_s >= self.next_clock_s - 1e-9:
+            self.clock_pub.publish(Clock(clock=ns_to_time(stamp)))
+            self.next_clock_s = t_s + self.clock_period_s
+        pose = None
+        if t_s >= self.next_pose_s - 1e-9:
+            pose = pose_of(out, stamp)
+            self.pose_pub.publish(pose)
+            self.next_pose_s = t_s + self.pose_period_s
         if t_s >= self.next_path_pose_s - 1e-9:
-            self.path.poses.append(pose)
+            self.path.poses.append(pose or pose_of(out, stamp))
             self.next_path_pose_s += self.path_pose_period_s
-        self.path.header.stamp = pose.header.stamp
+        self.path.header.stamp = ns_to_time(stamp)
         if t_s >= self.next_path_pub_s - 1e-9:
             self.publish_path(force=True)
             self.next_path_pub_s += self.path_period_s
