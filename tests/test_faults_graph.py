@@ -62,8 +62,9 @@ def killed_recorder():
     from agility_metrics.graph.launcher import run_card
 
     bag = TMP / "recorder-killed"
-    hook, on_event, box = _kill_on("unload", "recorder")
-    result = run_card(_card("combat_cycle"), "f99a", bag, graph_hook=hook, on_event=on_event)
+    hook, on_event, box = _kill_on("to_idle", "recorder")  # at step 300 of 1700
+    result = run_card(_card("power_transition"), "f99a", bag, graph_hook=hook,
+                      on_event=on_event)
     assert box.get("killed")
     return result, bag
 
@@ -86,11 +87,11 @@ def test_killed_recorder_bag_is_readable_to_its_last_chunk(killed_recorder):
     assert b.recovered
     rec = read_run(b)[0]
     n = len(rec.history["time_s"])
-    h, _, _ = headless("combat_cycle")
-    assert 100 < n < len(h["time_s"])  # killed after the turn, before the end
+    h, _, _ = headless("power_transition")
+    assert 100 < n < len(h["time_s"])  # killed after the first dwell, well before the end
     for f, v in h.items():  # what was recorded is exactly the run's beginning
         assert np.array_equal(v[:n], rec.history[f]), f
-    assert b.run_info()["maneuvers"][0]["name"] == "combat_cycle"
+    assert b.run_info()["maneuvers"][0]["name"] == "power_transition"
 
 
 def test_killed_recorder_bag_read_independently_by_mcap(killed_recorder):

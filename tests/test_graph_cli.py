@@ -83,13 +83,19 @@ def test_two_graph_runs_record_identical_bags(graph_json):
     a, b = open_bag(bag1), open_bag(bag2)
     assert a.topics == b.topics
     for topic in a.topics:
+        if topic == "/agility/run_info":  # compared below, without the software version
+            continue
         ma = [canonical(m) for m in a.decoded(topic)]
         mb = [canonical(m) for m in b.decoded(topic)]
         assert len(ma) == len(mb), topic
         # the metric nodes publish in their own order; within one node it is fixed
         if topic in ("/agility/metrics", "/agility/metric"):
             ma, mb = sorted(ma), sorted(mb)
-        assert ma == mb, f"{topic} differs between two runs"
-    assert a.custom_data["agility.run_info"] == b.custom_data["agility.run_info"]
+        diff = [k for k, (x, y) in enumerate(zip(ma, mb, strict=True)) if x != y]
+        assert not diff, f"{topic} differs between two runs at {diff[:5]}: {ma[diff[0]]} != " \
+            f"{mb[diff[0]]}"
+    ia, ib = a.run_info(), b.run_info()
+    ia.pop("software_version"), ib.pop("software_version")  # a commit may land in between
+    assert ia == ib
     ta = [m.log_time_ns for m in a.of("/agility/state")]
     assert ta == sorted(ta)  # receive times, the only wall-clock field per message

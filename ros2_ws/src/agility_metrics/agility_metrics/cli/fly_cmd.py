@@ -13,6 +13,7 @@ from agility_sim.maneuvers.runner import EVENT_NAMES, FlightRun
 from agility_sim.units import FT_M, deg
 
 from agility_metrics.cli.common import (
+    display_units,
     add_aircraft_arg,
     check_altitude_ft,
     check_mach,
@@ -127,12 +128,7 @@ def flight_metrics(run: FlightRun, history: dict[str, np.ndarray], events: list[
 def _metric_text(name: str, m: dict) -> str:
     """One metric for the human-readable summary, in the thesis's units."""
     value, units = m["value"], m["units"]
-    edge = {"m*s": (1 / FT_M, "ft*s"), "m": (1 / FT_M, "ft"), "m/s": (1 / FT_M, "ft/s"),
-            "m/s^2": (1 / FT_M, "ft/s^2"), "m/s^3": (1 / FT_M, "ft/s^3"),
-            "rad": (deg(1.0), "deg"), "rad/s": (deg(1.0), "deg/s"),
-            "rad/s^2": (deg(1.0), "deg/s^2"), "1/(m*s)": (FT_M, "1/(ft*s)"),
-            "1/(m^2*s^2)": (FT_M**2, "1/(ft*s)^2"), "Pa": (1 / 47.880259, "lb/ft^2")}
-    factor, shown = edge.get(units, (1.0, units))
+    factor, shown = display_units(units)
     text = "n/a" if value is None or not np.isfinite(value) else f"{value * factor:.5g} {shown}"
     note = "" if m["valid"] and not m["reason"] else f"  [{'' if m['valid'] else 'INVALID: '}" \
         f"{m['reason']}]"
