@@ -123,8 +123,13 @@ def _build(e: Entry):
 def _fly_graph(args, entries) -> tuple[list[dict], Path]:
     from agility_sim.nodes.card import entry_of
 
-    from agility_metrics.graph.launcher import LaunchError, project_root, run_card, \
-        summaries_from_bag, utc_stamp
+    from agility_metrics.graph.launcher import (
+        LaunchError,
+        project_root,
+        run_card,
+        summaries_from_bag,
+        utc_stamp,
+    )
 
     bag = Path(args.bag) if args.bag else project_root() / "bags" / "demo" / utc_stamp()
     if bag.exists():
@@ -176,7 +181,7 @@ def print_table(rows: list[dict]) -> None:
     for r in rows:
         factor, shown = display_units(r["units"])
 
-        def fmt(v):
+        def fmt(v, factor=factor):
             return "n/a" if v is None or not math.isfinite(v) else f"{v * factor:.5g}"
 
         diff = "" if r["diff_pct"] is None else f"{r['diff_pct']:+.1f}%"

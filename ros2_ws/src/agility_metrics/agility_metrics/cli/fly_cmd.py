@@ -13,10 +13,10 @@ from agility_sim.maneuvers.runner import EVENT_NAMES, FlightRun
 from agility_sim.units import FT_M, deg
 
 from agility_metrics.cli.common import (
-    display_units,
     add_aircraft_arg,
     check_altitude_ft,
     check_mach,
+    display_units,
     fail,
     get_aircraft,
     print_json,
