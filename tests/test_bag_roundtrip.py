@@ -16,7 +16,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from test_graph_helpers import assert_history_equal, card_run, env, headless
+from test_graph_helpers import assert_history_equal, card_run, env
 
 REFERENCE = Path(__file__).resolve().parents[1] / "bags" / "reference" / "loaded_roll"
 
@@ -147,9 +147,10 @@ def _states_mcap(bag: Path) -> list:
 
 
 def _history(states, index: int) -> dict:
+    from agility_sim.nodes.convert import as_flown
     from agility_sim.sim import Outputs
 
-    mine = [s for s in states if s.maneuver_index == index]
+    mine = as_flown([s for s in states if s.maneuver_index == index])
     return {f: np.array([getattr(s, f) for s in mine],
                         dtype=np.uint32 if f == "flags" else np.float64)
             for f in Outputs._fields}
@@ -158,13 +159,13 @@ def _history(states, index: int) -> dict:
 @pytest.mark.parametrize("reader", [_states_rosbags, _states_mcap], ids=["rosbags", "mcap"])
 def test_graph_bag_read_independently(reader):
     """The graph's recorded bag, read by either library, is the headless history."""
-    from test_graph_helpers import library_card
+    from test_graph_helpers import headless_of, library_card
 
     result, bag = card_run()
     assert result.ok
     states = reader(bag)
     for i, entry in enumerate(library_card()):
-        h, _, _ = headless(entry.name)
+        h, _, _ = headless_of(entry)
         assert_history_equal(h, _history(states, i), f"{reader.__name__} {entry.name}")
 
 

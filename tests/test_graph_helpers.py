@@ -21,11 +21,24 @@ REL = 1e-9
 
 
 def library_card():
-    """Every maneuver of the library at its default condition."""
+    """Every maneuver of the library at its default condition, and one that a limit ends
+    (a dive into the ground: the core does not take the last step)."""
     from agility_sim.maneuvers.library import MANEUVERS
     from agility_sim.nodes.card import CardEntry
 
-    return [CardEntry(name) for name in MANEUVERS]
+    dive = CardEntry("pitch_capture", 0.6, 1000.0, {"pitch_change_deg": -60.0, "hold_s": 10.0})
+    return [CardEntry(name) for name in MANEUVERS] + [dive]
+
+
+def card_id(entry) -> str:
+    return entry.name + ("-" + "-".join(f"{k}{v:g}" for k, v in entry.overrides.items())
+                         if entry.overrides else "")
+
+
+def headless_of(entry):
+    """:func:`headless` of a card entry."""
+    return headless(entry.name, tuple(sorted(entry.overrides.items())), entry.mach,
+                    entry.altitude_ft)
 
 
 @functools.cache

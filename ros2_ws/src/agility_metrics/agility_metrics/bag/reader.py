@@ -233,14 +233,16 @@ def read_run(bag: Bag) -> list[ManeuverRecord]:
     arrays: dict[int, dict[str, list]] = {}
     for a in bag.decoded("/agility/metrics"):
         arrays.setdefault(int(a.maneuver_index), {})[a.node] = list(a.metrics)
+    from agility_sim.nodes.convert import as_flown, final_step
+
     records = []
     for i in sorted(set(states) | set(events)):
         ev = events.get(i, [])
-        ends = [int(e.step) for e in ev if int(e.event) in (3, 4)]
+        ends = [final_step(e) for e in ev if int(e.event) in (3, 4)]
         end = ends[0] if ends else -1
         st = sorted(states.get(i, []), key=lambda s: int(s.step))
         if end >= 0:
-            st = [s for s in st if int(s.step) <= end]
+            st = as_flown([s for s in st if int(s.step) <= end])
         name = ev[0].maneuver if ev else ""
         records.append(ManeuverRecord(i, name, _history(st), ev, arrays.get(i, {}), end))
     return records

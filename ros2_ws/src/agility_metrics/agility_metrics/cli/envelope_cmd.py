@@ -5,7 +5,7 @@ from __future__ import annotations
 import sys
 
 from agility_metrics.cli.common import add_aircraft_arg, get_aircraft
-from agility_metrics.envelope import DEFAULT_ALT_FT, DEFAULT_MACH, make_envelope
+from agility_metrics.grids import DEFAULT_ALT_FT, DEFAULT_MACH
 
 
 def register(sub) -> None:
@@ -31,6 +31,8 @@ def register(sub) -> None:
 
 
 def run(args) -> int:
+    from agility_metrics.envelope import make_envelope
+
     ac = get_aircraft(args.aircraft)
     paths = make_envelope(ac, args.out, args.alt_ft, args.mach, args.ref_alt_ft,
                           trajectories=not args.no_trajectories, progress=not args.quiet)

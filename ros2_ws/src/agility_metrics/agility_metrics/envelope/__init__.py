@@ -16,9 +16,8 @@ from agility_sim.errors import AgilityError, InputRangeError
 from agility_sim.units import FT_M
 
 from agility_metrics.envelope import point_charts, trajectory_charts
+from agility_metrics.grids import DEFAULT_ALT_FT, DEFAULT_MACH  # noqa: E402
 
-DEFAULT_ALT_FT = tuple(float(a) for a in range(0, 40001, 5000))
-DEFAULT_MACH = tuple(round(0.2 + 0.05 * k, 4) for k in range(15))  # 0.2 .. 0.9
 FIXED_G_CONTOURS = (3.0, 5.0, 7.0, 9.0)
 LINE_POINTS = 71  #: Mach points of the line charts
 

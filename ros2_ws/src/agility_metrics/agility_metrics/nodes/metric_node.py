@@ -24,7 +24,9 @@ from collections.abc import Callable
 from agility_msgs.msg import AgilityMetric, AgilityMetricArray, AircraftState, ManeuverEvent
 from agility_sim.nodes.card import aircraft_from_info, card_from_info
 from agility_sim.nodes.convert import (
+    as_flown,
     event_dicts,
+    final_step,
     history_from_msgs,
     ns_to_time,
     time_to_ns,
@@ -125,7 +127,7 @@ class MetricNode(GraphNode):
             self.events.setdefault(i, []).append(m)
             self.names[i] = str(m.maneuver)
             if int(m.event) in (ManeuverEvent.END, ManeuverEvent.ABORT):
-                self.ends[i] = int(m.step)
+                self.ends[i] = final_step(m)
                 self.try_complete(i)
 
     # -- output ----------------------------------------------------------------------------
@@ -163,7 +165,7 @@ class MetricNode(GraphNode):
         buf = self.states[i]
         if int(buf[-1].step) < end or self.aircraft is None:
             return  # wait for the last states (another writer) or the run description
-        buf = [m for m in buf if int(m.step) <= end]
+        buf = as_flown([m for m in buf if int(m.step) <= end])
         name = self.name_of(i)
         history = history_from_msgs(buf)
         params = self.params[i] if i < len(self.params) else None

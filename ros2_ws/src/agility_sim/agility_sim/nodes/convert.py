@@ -13,8 +13,8 @@ import numpy as np
 from agility_msgs.msg import AircraftState, ManeuverEvent, PilotCommand
 from builtin_interfaces.msg import Time
 
-from agility_sim.maneuvers.runner import EVENT_NAMES, Event
-from agility_sim.sim import Outputs
+from agility_sim.maneuvers.runner import EVENT_ABORT, EVENT_NAMES, Event
+from agility_sim.sim import END_REASONS, Outputs
 from agility_sim.state import Commands
 
 #: Outputs fields that are float64 (all but the flags).
@@ -65,6 +65,27 @@ def history_from_msgs(msgs: Sequence) -> dict[str, np.ndarray]:
             for f in FLOAT_FIELDS}
     hist["flags"] = np.fromiter((m.flags for m in msgs), dtype=np.uint32, count=len(msgs))
     return {f: hist[f] for f in Outputs._fields}
+
+
+def final_step(event) -> int:
+    """The step of a maneuver's last state, from its END/ABORT event.
+
+    It is the event's step, except when a limit (Mach, ground, speed) ended the run: the
+    core then does not take the step, and the flagged last state comes one step later with
+    the same time.
+    """
+    ended_by_limit = int(event.event) == EVENT_ABORT and str(event.reason) in END_REASONS.values()
+    return int(event.step) + (1 if ended_by_limit else 0)
+
+
+def as_flown(states: Sequence) -> list:
+    """The states of one maneuver, in step order, shaped as the headless run's history
+    (:meth:`agility_sim.maneuvers.runner.FlightRun.single`): of a last state held twice (a
+    limit ended the run) only the flagged one is kept."""
+    out = sorted(states, key=lambda m: int(m.step))
+    if len(out) >= 2 and float(out[-1].time_s) == float(out[-2].time_s):
+        del out[-2]
+    return out
 
 
 # ---- commands --------------------------------------------------------------------------

@@ -189,7 +189,9 @@ class FlightDynamics(GraphNode):
                 f"step {self.step}: malformed command clamped/rejected "
                 f"({'; '.join(problems) or 'out of range'}); FLAG_COMMAND_REJECTED set")
         self.state = state
-        self.step = int(state.step)
+        # the message's step counts the states published: when a limit ends the run the
+        # core does not take the step (same time, end flags) but this is a new state
+        self.step += 1
         self.publish_state()
 
     def publish_state(self) -> None:
