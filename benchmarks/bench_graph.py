@@ -8,7 +8,9 @@ Everything is measured in the same run, on this machine, and reported as ratios:
    graph (plus six metric nodes and the recorder), with the core's own cost per step
    (headless) to show what is compute and what is transport;
 2. real-time mode at 100 Hz: the step-period jitter (|period - 10 ms|), p50/p99/max;
-   goal p99 < 2 ms;
+   goal p99 < 2 ms. The launcher runs the pilot loop at SCHED_FIFO where the process may
+   (CAP_SYS_NICE, e.g. root), else at niceness -10, else normally; the flight-dynamics
+   log says which;
 3. the recorder: messages/s it records from a publisher that sends as fast as reliable
    flow control lets it, with the count of messages lost (goal 0), beside the raw rate of
    the bag writer alone.

@@ -48,6 +48,10 @@ from agility_metrics.graph.qos import (
 )
 
 METRIC_FAMILIES = ("ta", "aa", "kalviste", "dorn", "herbst", "pa")
+#: real-time mode: scheduling of flight_dynamics and maneuver_script (SCHED_FIFO where the
+#: process may, else this niceness)
+REALTIME_FIFO_PRIORITY = 10
+REALTIME_NICENESS = -10
 LAUNCHER = "agility_launcher"
 
 #: (package, executable) -> (published topics, subscribed topics); ``*`` = every recorded one
@@ -463,12 +467,15 @@ def card_graph(card: Sequence[CardEntry], aircraft: str, bag: Path | None, dt_s:
                extra_fd_params: dict | None = None) -> list[NodeSpec]:
     """The node specs of a graph that flies ``card``."""
     entries = [encode_entry(e) for e in card]
+    # in real time the pilot loop gets the CPU first when the two cores are contended
+    nice = ({"fifo_priority": REALTIME_FIFO_PRIORITY, "niceness": REALTIME_NICENESS}
+            if realtime else {})
     fd = {"aircraft": aircraft, "maneuvers": entries, "dt_s": float(dt_s),
           "mode": "realtime" if realtime else "lockstep",
-          "software_version": software_version(), **(extra_fd_params or {})}
+          "software_version": software_version(), **nice, **(extra_fd_params or {})}
     specs = [NodeSpec.of("agility_sim", "flight_dynamics", fd),
              NodeSpec.of("agility_sim", "maneuver_script",
-                         {"maneuvers": entries, "dt_s": float(dt_s)})]
+                         {"maneuvers": entries, "dt_s": float(dt_s), **nice})]
     specs += metric_specs(families, respawn_metrics)
     if record:
         specs.append(NodeSpec.of("agility_metrics", "recorder", {"bag": str(bag)}))

@@ -123,12 +123,13 @@ def commands_from_msg(m: PilotCommand) -> tuple[Commands, list[str]]:
             problems.append(f"{axis}_value={value}")
         elif axis == "power" and mode == 0 and not 0.0 <= value <= 1.0:
             problems.append(f"power_value={value} (allowed 0..1)")
-        fields[axis + "_mode"] = np.int64(mode)
-        fields[axis + "_value"] = np.float64(value)
+        # 0-d arrays, as the pilot's (make_commands): the core's scalar path, bit for bit
+        fields[axis + "_mode"] = np.array(mode, dtype=np.int64)
+        fields[axis + "_value"] = np.array(value, dtype=np.float64)
     sb = float(m.speedbrake)
     if not (math.isfinite(sb) and 0.0 <= sb <= 1.0):
         problems.append(f"speedbrake={sb} (allowed 0..1)")
-    fields["speedbrake"] = np.float64(sb)
+    fields["speedbrake"] = np.array(sb, dtype=np.float64)
     return Commands(**fields), problems
 
 

@@ -59,6 +59,7 @@ class GraphNode(Node):
         self.expected_publishers = parse_counts(self.param("expected_publishers", dp))
         self.wait_for_go = bool(self.param("wait_for_go", False))
         self.batch_period_s = float(self.param("batch_period_s", batch_period_s))
+        self.set_priority(int(self.param("fifo_priority", 0)), int(self.param("niceness", 0)))
         self.stop_requested = False
         self.ready = False
         self.go_index = -1  #: highest maneuver index the launcher has released
@@ -69,6 +70,27 @@ class GraphNode(Node):
         self._go_sub = self.create_subscription(UInt32, GO.name, self._on_go, GO.qos)
         self._waiting_since = time.monotonic()
         self._ready_timer = self.create_timer(READY_POLL_S, self._check_ready, clock=self.steady)
+
+    def set_priority(self, fifo_priority: int, niceness: int) -> None:
+        """Scheduling for the real-time loop: SCHED_FIFO at ``fifo_priority`` (1..99) if
+        the process may (CAP_SYS_NICE), else ``niceness`` (negative = more CPU when the cores
+        are contended), else the normal priority; the node logs what it got. 0, 0 = normal.
+        The real-time nodes sleep most of each period, so they cannot starve the machine,
+        and the kernel's real-time throttling still bounds them."""
+        if fifo_priority > 0:
+            try:
+                os.sched_setscheduler(0, os.SCHED_FIFO, os.sched_param(fifo_priority))
+                self.get_logger().info(f"scheduling: SCHED_FIFO priority {fifo_priority}")
+                return
+            except (OSError, AttributeError) as exc:
+                self.get_logger().warning(f"no SCHED_FIFO ({getattr(exc, 'strerror', exc)}); "
+                                          f"trying niceness {niceness}")
+        if niceness != 0:
+            try:
+                os.setpriority(os.PRIO_PROCESS, 0, niceness)
+                self.get_logger().info(f"scheduling: niceness {niceness}")
+            except OSError as exc:
+                self.get_logger().warning(f"could not set niceness {niceness}: {exc.strerror}")
 
     # -- parameters and endpoints --------------------------------------------------------
     def param(self, name: str, default):
