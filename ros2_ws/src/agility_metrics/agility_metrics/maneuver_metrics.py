@@ -415,3 +415,10 @@ def compute_maneuver_metrics(maneuver_name: str, history: Mapping[str, np.ndarra
         handler(h, events, context, out)
     _herbst(h, context, out)
     return out
+
+
+def metrics_to_json(results: Mapping[str, MetricResult]) -> dict[str, dict]:
+    """The ``metrics`` object of the JSON outputs (headless, graph and replay alike):
+    name -> {value, units, valid, reason, window_start_s, window_end_s, condition}."""
+    return {name: {k: v for k, v in r._asdict().items() if k != "name"}
+            for name, r in sorted(results.items())}

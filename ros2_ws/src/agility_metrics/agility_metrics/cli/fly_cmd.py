@@ -21,7 +21,11 @@ from agility_metrics.cli.common import (
     get_aircraft,
     print_json,
 )
-from agility_metrics.maneuver_metrics import compute_maneuver_metrics, metric_context
+from agility_metrics.maneuver_metrics import (
+    compute_maneuver_metrics,
+    metric_context,
+    metrics_to_json,
+)
 from agility_metrics.trajectory import trajectory_outputs
 
 
@@ -120,9 +124,7 @@ def run_summary(run: FlightRun, history: dict[str, np.ndarray]) -> dict:
 def flight_metrics(run: FlightRun, history: dict[str, np.ndarray], events: list[dict]) -> dict:
     """The maneuver's metrics as {name: {value, valid, reason, units, window, condition}}."""
     ctx = metric_context(run.aircraft, run.maneuver.name, history, run.maneuver.params)
-    results = compute_maneuver_metrics(run.maneuver.name, history, events, ctx)
-    return {name: {k: v for k, v in r._asdict().items() if k != "name"}
-            for name, r in results.items()}
+    return metrics_to_json(compute_maneuver_metrics(run.maneuver.name, history, events, ctx))
 
 
 def _metric_text(name: str, m: dict) -> str:

@@ -57,16 +57,7 @@ def results_from_msgs(msgs: Iterable) -> dict[str, MetricResult]:
 
 
 def metrics_json(results: Mapping[str, MetricResult]) -> dict[str, dict]:
-    """The ``metrics`` object of the JSON outputs: name -> value, units, valid, reason, ...
+    """The ``metrics`` object of the JSON outputs, the same serialiser as headless."""
+    from agility_metrics.maneuver_metrics import metrics_to_json
 
-    Uses the metrics package's own serialiser when it provides one, so the headless and
-    the graph outputs are the same object.
-    """
-    try:
-        from agility_metrics.maneuver_metrics import metrics_to_json  # type: ignore[attr-defined]
-    except ImportError:
-        metrics_to_json = None
-    if metrics_to_json is not None:
-        return metrics_to_json(results)
-    return {name: {k: v for k, v in r._asdict().items() if k != "name"}
-            for name, r in sorted(results.items())}
+    return metrics_to_json(results)
