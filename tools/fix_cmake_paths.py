@@ -21,9 +21,10 @@ def main() -> int:
     python_inc = sysconfig.get_paths()["include"]
     numpy_inc = numpy.get_include()
     build_root = r"/opt/python/cp\d+-cp\d+"
+    site = build_root + r"/lib/python3\.\d+/site-packages/numpy/"
     patterns = [
-        (re.compile(build_root + r"/lib/python3\.\d+/site-packages/numpy/_core/include"), numpy_inc),
-        (re.compile(build_root + r"/lib/python3\.\d+/site-packages/numpy/core/include"), numpy_inc),
+        (re.compile(site + r"_core/include"), numpy_inc),
+        (re.compile(site + r"core/include"), numpy_inc),
         (re.compile(build_root + r"/include/python3\.\d+"), python_inc),
     ]
     changed = 0

@@ -18,7 +18,8 @@ setup(
     zip_safe=True,
     maintainer='agility maintainers',
     maintainer_email='agility@example.org',
-    description='ROS-free agility-metric functions, data reduction and studies, plus thin metric nodes, recorder, player and the agility command line.',
+    description=('ROS-free agility-metric functions, data reduction and studies, plus thin '
+                 'metric nodes, recorder, player and the agility command line.'),
     license='Apache-2.0',
     tests_require=['pytest'],
     entry_points={

@@ -11,13 +11,15 @@ setup(
     data_files=[
         ('share/ament_index/resource_index/packages', ['resource/' + package_name]),
         ('share/' + package_name, ['package.xml']),
-        ('share/' + package_name + '/aircraft', glob('agility_sim/aircraft/*.yaml') + glob('agility_sim/aircraft/*.md')),
+        ('share/' + package_name + '/aircraft',
+         glob('agility_sim/aircraft/*.yaml') + glob('agility_sim/aircraft/*.md')),
     ],
     install_requires=['setuptools'],
     zip_safe=True,
     maintainer='agility maintainers',
     maintainer_email='agility@example.org',
-    description='ROS-free 3-DOF point-mass flight-dynamics core (atmosphere, aircraft data, equations of motion, maneuvers) and its thin rclpy nodes.',
+    description=('ROS-free 3-DOF point-mass flight-dynamics core (atmosphere, aircraft data, '
+                 'equations of motion, maneuvers) and its thin rclpy nodes.'),
     license='Apache-2.0',
     tests_require=['pytest'],
     entry_points={

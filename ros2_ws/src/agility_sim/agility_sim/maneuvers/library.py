@@ -146,7 +146,8 @@ def _scissors(p):
         segs.append(L.Segment(f"reverse_{i + 1}", L.MirrorBank(), L.LoadFactor(INF),
                               L.Power(p["throttle"]), 0.0, L.BankCaptured(5 * DEG_RAD, 0.0)))
         segs.append(L.Segment(f"turn_{i + 2}", L.LevelBank(0), L.LoadFactor(INF),
-                              L.Power(p["throttle"]), 0.0, L.HeadingChange(leg, from_segment=True)))
+                              L.Power(p["throttle"]), 0.0,
+                              L.HeadingChange(leg, from_segment=True)))
     return tuple(segs), Initial(load_factor=INF, level_bank=True, throttle=p["throttle"])
 
 
