@@ -22,7 +22,9 @@ $(STAMPS)/venv: requirements.txt tools/fix_cmake_paths.py
 	@$(PYTHON) -c 'import sys; sys.exit(0 if sys.version_info[:2] == (3, 11) else \
 		"agility: the ROS 2 Jazzy wheels need Python 3.11; set PYTHON=python3.11")'
 	test -x $(VENV)/bin/python || $(PYTHON) -m venv $(VENV)
-	$(VENV)/bin/python -m pip install --quiet --disable-pip-version-check -r requirements.txt
+	@# pip's index config here names local mirrors that may be absent: drop that noise only
+	$(VENV)/bin/python -m pip install --quiet --disable-pip-version-check -r requirements.txt \
+		2> >(grep -v "^WARNING: Location '.*' is ignored" >&2)
 	$(VENV)/bin/python tools/fix_cmake_paths.py
 	@touch $@
 
