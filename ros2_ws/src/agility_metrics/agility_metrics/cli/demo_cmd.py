@@ -10,7 +10,6 @@ envelope charts into ``--out``.
 from __future__ import annotations
 
 import math
-import sys
 from pathlib import Path
 from typing import NamedTuple
 
@@ -126,6 +125,7 @@ def _fly_graph(args, entries) -> tuple[list[dict], Path]:
     from agility_metrics.graph.launcher import (
         LaunchError,
         project_root,
+        report_problems,
         run_card,
         summaries_from_bag,
         utc_stamp,
@@ -142,8 +142,7 @@ def _fly_graph(args, entries) -> tuple[list[dict], Path]:
         result = run_card([entry_of(_build(e)) for e in entries], args.aircraft, bag)
     except LaunchError as exc:
         fail(str(exc))
-    for c in result.crashes:
-        sys.stderr.write(f"agility: {c}\n")
+    report_problems(result)
     return summaries_from_bag(bag, result, recover=not result.ok), bag
 
 

@@ -26,7 +26,7 @@ def register(sub) -> None:
 
 def run(args) -> int:
     from agility_metrics.bag.reader import open_bag, read_run
-    from agility_metrics.graph.launcher import LaunchError, _report, replay, run_summaries
+    from agility_metrics.graph.launcher import LaunchError, replay, report_problems, run_summaries
 
     if not (math.isfinite(args.rate) and 0.0 <= args.rate <= 1000.0):
         fail(f"--rate={args.rate!r} is out of range; allowed: 0 (as fast as possible) .. 1000")
@@ -48,7 +48,7 @@ def run(args) -> int:
                         on_metrics=None if args.json else _print_metrics_line)
     except LaunchError as exc:
         fail(str(exc))
-    _report(result)
+    report_problems(result)
     if result.interrupted:
         return 130
     summaries = run_summaries(b, result)

@@ -533,7 +533,7 @@ def _print_metrics_line(msg) -> None:
     print(f"  [{msg.node}] {msg.maneuver}: {items or '(none for this maneuver)'}", flush=True)
 
 
-def _report(result: GraphResult) -> None:
+def report_problems(result: GraphResult) -> None:
     for c in result.crashes:
         sys.stderr.write(f"agility: {c}\n")
     for m in result.missing:
@@ -557,7 +557,7 @@ def fly_graph(args, ac, man) -> int:
                           on_metrics=None if args.json else _print_metrics_line)
     except LaunchError as exc:
         fail(str(exc))
-    _report(result)
+    report_problems(result)
     if result.interrupted:
         return 130
     summaries = summaries_from_bag(bag, result, recover=not result.ok)

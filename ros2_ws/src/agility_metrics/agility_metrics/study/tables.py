@@ -87,6 +87,20 @@ def _value_sections(res: ResultSet, t: ThesisTable):
         yield b, rows
 
 
+
+def _write_md_csv(out_dir: Path, number: int, md: list[str], header: list[str],
+                  rows: list[list]) -> tuple[Path, Path]:
+    """Write ``table_NN.md`` and ``table_NN.csv`` into ``out_dir``; return both paths."""
+    out_dir.mkdir(parents=True, exist_ok=True)
+    p_md = out_dir / f"table_{number:02d}.md"
+    p_md.write_text("\n".join(md) + "\n")
+    p_csv = out_dir / f"table_{number:02d}.csv"
+    with p_csv.open("w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(header)
+        w.writerows(rows)
+    return p_md, p_csv
+
 def write_value_table(res: ResultSet, t: ThesisTable, out_dir: Path) -> tuple[Path, Path]:
     """table_NN.md (ours | thesis | Δ%) and table_NN.csv (long format) for a value table."""
     md = [f"# Table {t.number}. {t.title}", "", f"{t.condition}", ""]
@@ -109,16 +123,9 @@ def write_value_table(res: ResultSet, t: ThesisTable, out_dir: Path) -> tuple[Pa
                 csv_rows.append([t.number, b.header, lab, metric, variation, lv, tt,
                                  "" if tv is None else tv, ot, "" if ov is None else ov,
                                  "" if d is None else round(d, 3)])
-    out_dir.mkdir(parents=True, exist_ok=True)
-    p_md = out_dir / f"table_{t.number:02d}.md"
-    p_md.write_text("\n".join(md) + "\n")
-    p_csv = out_dir / f"table_{t.number:02d}.csv"
-    with p_csv.open("w", newline="") as f:
-        w = csv.writer(f)
-        w.writerow(["table", "block", "row", "metric", "variation", "level_pct", "thesis_text",
-                    "thesis", "ours_text", "ours", "diff_pct"])
-        w.writerows(csv_rows)
-    return p_md, p_csv
+    return _write_md_csv(out_dir, t.number, md,
+                         ["table", "block", "row", "metric", "variation", "level_pct",
+                          "thesis_text", "thesis", "ours_text", "ours", "diff_pct"], csv_rows)
 
 
 # ---- slope tables (3-6) ----------------------------------------------------------------
@@ -170,16 +177,10 @@ def write_slope_table(t: ThesisTable, ours: dict[SlopeKey, Fit], recomputed: dic
                     res_lines.append(f"- {r.label}, {c}: {pts}")
         if res_lines:
             md += ["", "Residuals (% points) of our fits:", "", *res_lines]
-    out_dir.mkdir(parents=True, exist_ok=True)
-    p_md = out_dir / f"table_{t.number:02d}.md"
-    p_md.write_text("\n".join(md) + "\n")
-    p_csv = out_dir / f"table_{t.number:02d}.csv"
-    with p_csv.open("w", newline="") as f:
-        w = csv.writer(f)
-        w.writerow(["table", "section", "key", "row", "column", "thesis", "thesis_recomputed",
-                    "ours", "ours_r2", "ours_residuals", "sign_agrees"])
-        w.writerows(csv_rows)
-    return p_md, p_csv
+    return _write_md_csv(out_dir, t.number, md,
+                         ["table", "section", "key", "row", "column", "thesis",
+                          "thesis_recomputed", "ours", "ours_r2", "ours_residuals",
+                          "sign_agrees"], csv_rows)
 
 
 def write_ours_layout(res: ResultSet, t: ThesisTable, out_dir: Path) -> Path:
