@@ -104,6 +104,8 @@ AIRCRAFT_CASES = {
                       "configuration.wing_area.units", ["acre", "ft2", "m2"]),
     "units_of_another_kind": (lambda d: _set(d, "propulsion.thrust_max.units", "deg"),
                               "propulsion.thrust_max.units", ["deg", "force", "lbf", "N"]),
+    "unknown_drag_basis": (lambda d: _set(d, "aerodynamics.induced_drag_basis", "thrust"),
+                           "aerodynamics.induced_drag_basis", ["thrust", "lift", "normal_force"]),
     "table_shape": (lambda d: d["propulsion"]["thrust_max"]["values"].pop(),
                     "propulsion.thrust_max.values", ["shape", "(9, 10)"]),
 }

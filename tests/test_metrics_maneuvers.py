@@ -26,6 +26,7 @@ from agility_metrics.maneuver_metrics import (
 from agility_metrics.point_metrics import axial_agility_point
 from agility_sim.aircraft import load_aircraft
 from agility_sim.maneuvers import MANEUVERS, build_maneuver, fly
+from agility_sim.maneuvers.library import PITCH_HOLD_MARGIN_S
 from agility_sim.maneuvers.runner import EVENT_NAMES
 
 AGILITY = pathlib.Path(__file__).resolve().parents[1] / "agility"
@@ -143,8 +144,8 @@ def test_pitch_capture_time_history(flights):
     m = compute_maneuver_metrics("pitch_capture", h, events, ctx)
     pa = m["pitch_agility_s"]
     t_end = float(h["time_s"][-1])
-    # the maneuver ends when its own capture condition has held 1 s
-    assert pa.window_end_s == pytest.approx(t_end - 1.0, abs=0.02)
+    # the capture condition held 1 s, then the maneuver flies on for its margin
+    assert pa.window_end_s == pytest.approx(t_end - 1.0 - PITCH_HOLD_MARGIN_S, abs=0.02)
     assert pa.value == pytest.approx(pa.window_end_s - pa.window_start_s, rel=1e-12)
 
 

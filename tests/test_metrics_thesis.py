@@ -24,6 +24,7 @@ from agility_metrics.point_metrics import (
     roll_capture_time_s,
     torsional_agility_point,
 )
+from agility_metrics.study.settings import KALVISTE_CONTROLS
 from agility_sim.aircraft import load_aircraft
 from agility_sim.maneuvers import build_maneuver, fly
 
@@ -189,16 +190,27 @@ def test_point_metrics_keys_and_mcatee(f99a):
 
 
 # ---- Kalviste and Dorn (Tables 14-19), one batched run ----------------------------------------
-@pytest.fixture(scope="module")
-def cycles(f99a):
-    man = build_maneuver("combat_cycle")
-    run = fly(man, f99a, mach=np.array(MACHS), altitude_ft=np.full(3, 10000.0))
+def _fly_cycles(ac, params: dict) -> dict:
+    man = build_maneuver("combat_cycle", params)
+    run = fly(man, ac, mach=np.array(MACHS), altitude_ft=np.full(3, 10000.0))
     out = {}
     for i, mach in enumerate(MACHS):
         h = run.single(i)
-        ctx = metric_context(f99a, man.name, h, man.params)
+        ctx = metric_context(ac, man.name, h, man.params)
         out[mach] = compute_maneuver_metrics(man.name, h, None, ctx)
     return out
+
+
+@pytest.fixture(scope="module")
+def cycles(f99a):
+    """The thesis's combat cycles: no control-rate limits (study.settings)."""
+    return _fly_cycles(f99a, KALVISTE_CONTROLS)
+
+
+@pytest.fixture(scope="module")
+def limited_cycles(f99a):
+    """The same at the aircraft's own 80 deg/s roll and 10 g/s onset."""
+    return _fly_cycles(f99a, {})
 
 
 def _check(cycles, mach, key, index, rel, scale=1.0):
@@ -211,37 +223,32 @@ def test_combat_cycle_time_tables_14_to_16(cycles, mach):
     _check(cycles, mach, "combat_cycle_time_s", 2, 0.10)
 
 
-@pytest.mark.parametrize("mach", (0.2728, 0.4))
-def test_dt_tables_14_15(cycles, mach):
+@pytest.mark.parametrize("mach", MACHS)
+def test_dt_tables_14_to_16(cycles, mach):
     _check(cycles, mach, "dt_m_s", 0, 0.10, 1 / FT)
-    _check(cycles, mach, "inverse_dt_per_m_s", 3, 0.15, FT)  # Tables 17-18, 1/DT
+    _check(cycles, mach, "inverse_dt_per_m_s", 3, 0.15, FT)  # Tables 17-19, 1/DT
 
 
-_TURN_GAP = ("the F-99A's trajectory turns gain more energy than the thesis's: T sin(alpha) "
-             "adds ~0.5 g of normal force free of induced drag (agility_sim.aerodynamics), and "
-             "the point data of Tables 20-22 pin the drag along the lift limit; the thesis's "
-             "turns decelerate faster (M 0.2728 -> 0.3423, 0.4 -> 0.3576)")
-
-
-@pytest.mark.xfail(strict=True, reason=_TURN_GAP)
-def test_dt_table_16(cycles):
-    _check(cycles, 0.8, "dt_m_s", 0, 0.10, 1 / FT)
-
-
-def test_inverse_dt_table_19(cycles):
-    _check(cycles, 0.8, "inverse_dt_per_m_s", 3, 0.15, FT)
-
-
-@pytest.mark.xfail(strict=True, reason=_TURN_GAP)
 @pytest.mark.parametrize("mach", MACHS)
 def test_v_over_vc_tables_14_to_16(cycles, mach):
     _check(cycles, mach, "v_over_vc", 1, 0.10)
 
 
-@pytest.mark.xfail(strict=True, reason=_TURN_GAP)
 @pytest.mark.parametrize("mach", MACHS)
-def test_energy_agility_tables_17_to_19(cycles, mach):
+def test_energy_agility_and_a_lat_tables_17_to_19(cycles, mach):
     _check(cycles, mach, "energy_agility_m_s", 4, 0.15, 1 / FT)
+    _check(cycles, mach, "a_lat_per_m2_s2", 5, 0.15, FT * FT)
+
+
+@pytest.mark.parametrize("mach", MACHS)
+def test_control_rate_limits_slow_the_cycle(cycles, limited_cycles, mach):
+    """The aircraft's own roll and g-onset limits make every cycle longer, and its DT and
+    V/V_c stay within 10 % of the thesis even so (EA, an integral, moves more)."""
+    slow, fast = limited_cycles[mach], cycles[mach]
+    assert slow["combat_cycle_time_s"].value > fast["combat_cycle_time_s"].value
+    assert slow["turn_time_s"].value > fast["turn_time_s"].value
+    _check(limited_cycles, mach, "dt_m_s", 0, 0.10, 1 / FT)
+    _check(limited_cycles, mach, "v_over_vc", 1, 0.10)
 
 
 @pytest.mark.parametrize("mach", MACHS)

@@ -19,7 +19,8 @@ TA, roll capture time      3 %         roll rate and bank are clean enough raw
 loaded-roll turn rate      3 %
 AA (loss, onset)           20 %        P_s from differentiated h_e, fitted against Mach
 transition time            5 %         thrust settling, 20 Hz steps
-pitch agility (PA)         15 %        pitch rate by differencing theta, 2 deg/s limit
+pitch agility (PA)         20 %        |q| < 2 deg/s from theta smoothed over 1 s, against
+                                       a 1/3-s attitude response (PA 1.3 s): ~0.2 s
 PA proxy (1 s)             10 %
 loop: PA proxy, bleed      5 %
 scissors radial DT         3 %
@@ -42,7 +43,7 @@ TOLERANCES = {
                     "turn_rate_rad_s": 0.03},
     "power_transition": {"axial_agility_mps2": 0.20, "axial_agility_onset_mps2": 0.20,
                          "transition_time_s": 0.05},
-    "pitch_capture": {"pitch_agility_s": 0.15, "pitch_agility_proxy_s": 0.10},
+    "pitch_capture": {"pitch_agility_s": 0.20, "pitch_agility_proxy_s": 0.10},
     "vertical_loop": {"pitch_agility_proxy_s": 0.05, "mcatee_bleed_rate_mps2": 0.05},
     "scissors": {"dt_m_s": 0.03, "radial_distance_m": 0.03},
 }

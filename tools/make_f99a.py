@@ -30,10 +30,13 @@ from scipy.optimize import least_squares
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "ros2_ws/src/agility_sim"))
+sys.path.insert(0, str(ROOT / "ros2_ws/src/agility_metrics"))
 
+from agility_metrics.point import level_forces, load_factor_available  # noqa: E402
+from agility_metrics.point_metrics import axial_agility_point  # noqa: E402
 from agility_sim.aircraft import parse_aircraft  # noqa: E402
-from agility_sim.atmosphere import atmosphere, calibrated_airspeed  # noqa: E402
-from agility_sim.units import FT_M, G0_MPS2, KT_MPS, LBF_N  # noqa: E402
+from agility_sim.atmosphere import atmosphere  # noqa: E402
+from agility_sim.units import FT_M, KT_MPS, LBF_N  # noqa: E402
 
 OUT = ROOT / "ros2_ws/src/agility_sim/agility_sim/aircraft/f99a.yaml"
 H_CAL_FT = 10000.0
@@ -46,7 +49,12 @@ AA_TARGETS = [(0.2728, 173.126, 190.716, 208.167), (0.4, 266.550, 293.292, 319.8
 PS_TRANSITION_S = 2.0  # [D] Fig. 21 time to change P_s states: 586.4 / 293.29 (Tables 32, 11)
 
 AERO_MACH = [0.0, 0.2728, 0.4, 0.6, 0.8, 0.9, 1.0, 1.1, 1.2, 1.6, 2.0, 2.5]
-CLA = [4.0, 4.0, 4.0, 4.2, 4.6, 4.9, 4.6, 4.0, 3.6, 3.0, 2.6, 2.3]
+ALPHA_MAX_DEG = 30.0  # [R] typical fighter; C_Lmax is reached there at low speed
+CLMAX_LOW = 1.6
+#: lift-curve slope [1/rad]: C_Lmax at alpha_max at low speed (so T sin(alpha) at C_Lmax is
+#: the ~0.7 g the thesis's trajectory turns need, METRICS.md §9 item 9); Mach shape [R]
+CLA_SHAPE = [1.0, 1.0, 1.0, 1.05, 1.15, 1.225, 1.15, 1.0, 0.9, 0.75, 0.65, 0.575]
+CLA = [round(CLMAX_LOW / np.radians(ALPHA_MAX_DEG) * f, 4) for f in CLA_SHAPE]
 CLMAX = [1.6, 1.6, 1.6, 1.6, 1.6, 1.45, 1.3, 1.2, 1.1, 1.0, 0.95, 0.9]
 CD0 = [0.020, 0.020, 0.020, 0.020, 0.020, 0.022, 0.038, 0.045, 0.045, 0.042, 0.040, 0.038]
 SB_CD = [0.060, 0.060, 0.060, 0.060, 0.060, 0.060, 0.055, 0.050, 0.045, 0.040, 0.035, 0.030]
@@ -59,6 +67,9 @@ IDLE_FRACTION = 0.04  # [R] idle / max A/B
 
 def sigma(h_ft: float) -> float:
     return float(atmosphere(h_ft * FT_M).density_kgpm3 / 1.225)
+
+
+INDUCED_DRAG_BASIS = "normal_force"  # see f99a.md and agility_sim.aerodynamics
 
 
 def build(k_cal: list[float], ram_cal: list[float], idle_cal: list[float] | None = None,
@@ -98,9 +109,10 @@ def build(k_cal: list[float], ram_cal: list[float], idle_cal: list[float] | None
             "load_factor_max": 10.0,
             "load_factor_min": -3.0,
             "mach_max": 2.5,
-            "alpha_max": {"value": 30.0, "units": "deg"},
+            "alpha_max": {"value": ALPHA_MAX_DEG, "units": "deg"},
         },
         "aerodynamics": {
+            "induced_drag_basis": INDUCED_DRAG_BASIS,
             "mach": AERO_MACH,
             "lift_curve_slope": {"units": "per_rad", "values": CLA},
             "cl_max": {"units": "-", "values": CLMAX},
@@ -145,52 +157,44 @@ def _rounded(node):
 
 
 def cas_rates(ac, mach: float, n: float) -> float:
-    """Level-flight dV_CAS/dt [KCAS/s] at max A/B and load factor n, 10,000 ft."""
-    from agility_sim import aerodynamics, propulsion
-
-    h = H_CAL_FT * FT_M
-    atm = atmosphere(h)
-    v = mach * atm.speed_of_sound_mps
-    q = 0.5 * atm.density_kgpm3 * v**2
-    t, _, _ = propulsion.thrust(ac, h, mach, 1.0)
-    aero = aerodynamics.trim(ac, q, mach, n, ac.weight_n, 0.0, ac.wing_area_m2)
-    v_dot = G0_MPS2 * (t * np.cos(aero.angle_of_attack_rad) - aero.drag_n) / ac.weight_n
-    dv = 0.01
-    dcas = (calibrated_airspeed((v + dv) / atm.speed_of_sound_mps, atm.pressure_pa)
-            - calibrated_airspeed((v - dv) / atm.speed_of_sound_mps, atm.pressure_pa)) / (2 * dv)
-    return float(dcas * v_dot / KT_MPS)
+    """Level-flight dV_CAS/dt [KCAS/s] at max A/B and load factor n, 10,000 ft (the point
+    model of agility_metrics.point, which the McAtee metrics use)."""
+    lf = level_forces(ac, H_CAL_FT * FT_M, mach, n)
+    return float(lf.cas_per_tas * lf.acceleration_mps2 / KT_MPS)
 
 
 def max_load_factor(ac, mach: float) -> float:
-    from agility_sim import aerodynamics
-
-    atm = atmosphere(H_CAL_FT * FT_M)
-    q = 0.5 * atm.density_kgpm3 * (mach * atm.speed_of_sound_mps) ** 2
-    n_hi, _, _ = aerodynamics.load_factor_limits(ac, q, mach, ac.weight_n, ac.wing_area_m2)
-    return float(n_hi)
+    return float(load_factor_available(ac, H_CAL_FT * FT_M, mach)[0])
 
 
-def axial_split(ac, mach: float, aa_lo: float, aa_0: float, aa_hi: float):
-    """(idle thrust [lbf], speed-brake C_D) at 10,000 ft that give Tables 10-12's AA.
+def axial_split(data: dict, i: int, mach: float, aa_lo: float, aa_0: float, aa_hi: float):
+    """(idle thrust [lbf], speed-brake C_D) at 10,000 ft at calibration Mach ``i`` that give
+    Tables 10-12's AA and its T/W slope (thrust scaled, idle included): both P_s states at
+    N_z = 1 differ by the thrust and the speed brake, so the slope is the thrust part and
+    the rest the speed brake. Solved on the point model itself."""
+    aero, prop = data["aerodynamics"], data["propulsion"]
+    idle_row = prop["thrust_idle"]["values"][PROP_ALT_FT.index(H_CAL_FT)]
+    m_prop = PROP_MACH.index(mach)
+    m_aero = AERO_MACH.index(mach)
 
-    Both P_s states at N_z = 1 share alpha, C_D0 and induced drag, so
-    AA = V [(T_max - T_idle) cos(alpha) + q S C_D,SB] / (W dt); the T/W slope (thrust
-    scaled, idle included) is the thrust part, the rest is the speed brake.
-    """
-    from agility_sim import aerodynamics, propulsion
+    def aa(x, scale):
+        idle, cd = x
+        trial = {**data, "aerodynamics": {**aero, "speedbrake_cd": {
+            "units": "-", "values": [cd if j == m_aero else c
+                                     for j, c in enumerate(aero["speedbrake_cd"]["values"])]}}}
+        rows = [[idle * r[m_prop] / idle_row[m_prop] if j == m_prop else t
+                 for j, t in enumerate(r)] for r in prop["thrust_idle"]["values"]]
+        trial["propulsion"] = {**prop, "thrust_idle": {"units": "lbf", "values": rows}}
+        ac = parse_aircraft(trial, "<fit>")
+        return float(axial_agility_point(ac, H_CAL_FT * FT_M, mach,
+                                         thrust_scale=scale).value_mps2) / FT_M
 
-    h = H_CAL_FT * FT_M
-    atm = atmosphere(h)
-    v = mach * atm.speed_of_sound_mps
-    q = 0.5 * atm.density_kgpm3 * v**2
-    t_max = float(propulsion.thrust(ac, h, mach, 1.0)[0])
-    alpha = float(aerodynamics.trim(ac, q, mach, 1.0, ac.weight_n, 0.0,
-                                    ac.wing_area_m2).angle_of_attack_rad)
-    slope = (aa_hi - aa_lo) / 0.2 * FT_M  # m/s^2 per unit thrust scale
-    w_dt = ac.weight_n * PS_TRANSITION_S
-    t_idle = t_max - slope * w_dt / (v * np.cos(alpha))
-    cd_sb = (aa_0 * FT_M - slope) * w_dt / (v * q * ac.wing_area_m2)
-    return t_idle / LBF_N, cd_sb
+    def resid(x):
+        return [aa(x, 1.0) - aa_0, (aa(x, 1.1) - aa(x, 0.9)) - (aa_hi - aa_lo)]
+
+    sol = least_squares(resid, [1500.0, 0.06], bounds=([0.0, 0.0], [2e4, 2.0]),
+                        xtol=1e-12, ftol=1e-12)
+    return float(sol.x[0]), float(sol.x[1])
 
 
 def main() -> int:
@@ -208,8 +212,7 @@ def main() -> int:
             sol = least_squares(resid, [k[i], ram[i]], bounds=([0.01, 0.3], [1.0, 3.0]),
                                 xtol=1e-14, ftol=1e-14)
             k[i], ram[i] = sol.x
-    ac = parse_aircraft(build(k, ram), "<fit>")
-    split = [axial_split(ac, *row) for row in AA_TARGETS]
+    split = [axial_split(build(k, ram), i, *row) for i, row in enumerate(AA_TARGETS)]
     data = _rounded(build(k, ram, [x[0] for x in split], [x[1] for x in split]))
     ac = parse_aircraft(data, "<fit>")
     for m, a1g, bleed in TARGETS:

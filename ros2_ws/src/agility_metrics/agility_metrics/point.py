@@ -1,8 +1,11 @@
 """Point performance of an aircraft model at a flight condition (level flight).
 
-Uses the agility_sim model (tables, trimmed aerodynamics, thrust). Load factors are
-N_z = L/W, as in the thesis's point metrics (thrust's normal component not counted; see
-agility_sim.aerodynamics). Everything is vectorised over (altitude, Mach) arrays.
+Uses the agility_sim model (tables, trimmed aerodynamics, thrust). Load factors here are
+the total normal load factor n = (L + T sin(alpha))/W, which is what turns a level flight
+path (turn rate g sqrt(n^2 - 1)/V exactly). The available one is the energy-maneuverability
+n_i = min(n_max, C_Lmax q S / W) of the thesis's point metrics: it leaves out what the
+thrust's normal component could add at C_Lmax (the simulator's maximum-g turns include it;
+see agility_sim.aerodynamics). Everything is vectorised over (altitude, Mach) arrays.
 """
 
 from __future__ import annotations
@@ -41,7 +44,7 @@ def level_forces(ac: Aircraft, altitude_m, mach, load_factor, throttle=1.0, spee
     v = np.asarray(mach, float) * atm.speed_of_sound_mps
     q = 0.5 * atm.density_kgpm3 * v**2
     t, _, _ = propulsion.thrust(ac, altitude_m, mach, throttle, thrust_scale)
-    aero = aerodynamics.trim(ac, q, mach, load_factor, w, speedbrake, s)
+    aero = aerodynamics.trim_normal(ac, q, mach, load_factor, w, speedbrake, s, t)
     along = t * np.cos(aero.angle_of_attack_rad)
     accel = em.G0_MPS2 * (along - aero.drag_n) / w
     dv = 0.01

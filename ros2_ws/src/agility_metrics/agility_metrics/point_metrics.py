@@ -1,9 +1,9 @@
 """Model-based agility metrics at a flight condition (uses the agility_sim aircraft model).
 
 The thesis evaluated most metrics on the model rather than on trajectories; these are
-those evaluations, vectorised over (altitude, Mach) arrays. Load factors are N_z = L/W
-and turn rates g sqrt(N_z^2 - 1)/V, as in the thesis's point metrics (the thrust's normal
-component is not counted; see agility_sim.aerodynamics).
+those evaluations, vectorised over (altitude, Mach) arrays. Load factors are the normal
+load factor n = (L + T sin(alpha))/W of agility_metrics.point and turn rates
+g sqrt(n^2 - 1)/V; the available n is the thesis's n_i = min(n_max, C_Lmax q S / W).
 
 * Herbst (eqs. 11-13) at a constant-maneuver condition: a coordinated level turn (axial,
   turn) or a wings-level pull through gamma = 0 (pitch) at load factor n, N_z held, fixed

@@ -1,12 +1,19 @@
 """Trimmed aerodynamics: linear C_L(alpha), parabolic polar, speed brake, lift limit.
 
-The load factor is the thesis's N_z = L/W (wind axes). The available load factor is
-min(n_max, C_Lmax q S / W), and N_z never exceeds it. Thrust acts along the body axis at
-alpha, so the total normal force is N = L + T sin(alpha): T sin(alpha) does *not* count in
-the available load factor, but it *does* add to the turn (the equations of motion use N).
-This reproduces both the thesis's point turn rates (McAtee, TA: g sqrt(N_z^2 - 1)/V at the
-lift limit) and its trajectory turns, which need about 0.7 g more normal force than
-q S C_Lmax / W (METRICS.md §4.1, §9 item 9).
+The simulator's load-factor state is the thesis's N_z = L/W (wind axes), held within
+min(n_max, C_Lmax q S / W). Thrust acts along the body axis at alpha, so the total normal
+force that turns the flight path is N = L + T sin(alpha) (agility_sim.eom).
+
+The polar is C_D = C_D0 + K C^2 + C_D,SB * speedbrake, where C is the lift coefficient
+C_L = L/(q S) (``induced_drag_basis: lift``, the physical default) or the normal-force
+coefficient C_N = N/(q S) (``normal_force``: the thrust's normal component costs induced
+drag as if it were lift). The F-99A uses ``normal_force``: it is the reading of the
+thesis's trajectory code under which its maximum-g turns both pull about 0.7 g more than
+q S C_Lmax / W (METRICS.md §4.1, §9 item 9) *and* decelerate faster than the point bleed
+rates of Tables 20-22 (see f99a.md).
+
+Point performance (agility_metrics.point) is stated in the total normal load factor N/W:
+:func:`trim_normal` solves the lift that, with T sin(alpha), gives it.
 """
 
 from __future__ import annotations
@@ -16,6 +23,8 @@ from typing import NamedTuple
 import numpy as np
 
 from agility_sim.aircraft import Aircraft
+
+_NEWTON_STEPS = 4
 
 
 class AeroState(NamedTuple):
@@ -44,18 +53,42 @@ def load_factor_limits(ac: Aircraft, dynamic_pressure_pa, mach, weight_n, wing_a
 
 
 def trim_coefficients(coefficients, clamped, dynamic_pressure_pa, load_factor, weight_n,
-                      speedbrake, wing_area_m2) -> AeroState:
-    """:func:`trim` with the AERO_FIELDS coefficients at the Mach already looked up."""
+                      speedbrake, wing_area_m2, thrust_n=None) -> AeroState:
+    """:func:`trim` with the AERO_FIELDS coefficients at the Mach already looked up.
+
+    ``thrust_n`` given means the polar is on the normal-force coefficient C_N.
+    """
     cla, _, cd0, k, cdsb = coefficients
     qs = dynamic_pressure_pa * wing_area_m2
     cl = load_factor * weight_n / qs
-    cd = cd0 + k * cl**2 + cdsb * speedbrake
-    return AeroState(cl / cla, cl, cd, qs * cl, qs * cd, clamped)
+    alpha = cl / cla
+    c = cl if thrust_n is None else cl + thrust_n * np.sin(alpha) / qs
+    cd = cd0 + k * c**2 + cdsb * speedbrake
+    return AeroState(alpha, cl, cd, qs * cl, qs * cd, clamped)
 
 
 def trim(ac: Aircraft, dynamic_pressure_pa, mach, load_factor, weight_n, speedbrake,
-         wing_area_m2) -> AeroState:
-    """Lift L = N_z W, alpha from the linear lift curve, drag from the parabolic polar."""
+         wing_area_m2, thrust_n=0.0) -> AeroState:
+    """Lift L = N_z W, alpha from the linear lift curve, drag from the parabolic polar
+    (on C_N with the thrust ``thrust_n`` when the aircraft's basis is normal_force)."""
     coefficients, clamped = ac.aero.fields(mach)
     return trim_coefficients(coefficients, clamped, dynamic_pressure_pa, load_factor, weight_n,
-                             speedbrake, wing_area_m2)
+                             speedbrake, wing_area_m2,
+                             thrust_n if ac.drag_on_normal_force else None)
+
+
+def trim_normal(ac: Aircraft, dynamic_pressure_pa, mach, normal_load_factor, weight_n,
+                speedbrake, wing_area_m2, thrust_n) -> AeroState:
+    """:func:`trim` at a total normal load factor (L + T sin(alpha))/W: Newton on alpha
+    for C_L_alpha alpha q S + T sin(alpha) = N W (converged to machine precision)."""
+    coefficients, clamped = ac.aero.fields(mach)
+    cla_qs = coefficients[0] * dynamic_pressure_pa * wing_area_m2
+    target = normal_load_factor * weight_n
+    alpha = target / (cla_qs + thrust_n)
+    for _ in range(_NEWTON_STEPS):
+        alpha = alpha - (cla_qs * alpha + thrust_n * np.sin(alpha) - target) / (
+            cla_qs + thrust_n * np.cos(alpha))
+    lift_factor = cla_qs * alpha / weight_n
+    return trim_coefficients(coefficients, clamped, dynamic_pressure_pa, lift_factor, weight_n,
+                             speedbrake, wing_area_m2,
+                             thrust_n if ac.drag_on_normal_force else None)

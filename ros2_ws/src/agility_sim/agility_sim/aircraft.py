@@ -22,6 +22,9 @@ AERO_FIELDS = ("lift_curve_slope", "cl_max", "cd0", "induced_drag_factor", "spee
 AERO_RANGES = {"lift_curve_slope": (1e-3, 100.0), "cl_max": (1e-3, 10.0), "cd0": (0.0, 5.0),
                "induced_drag_factor": (0.0, 10.0), "speedbrake_cd": (0.0, 5.0)}
 THRUST_FIELDS = ("thrust_idle", "thrust_mil", "thrust_max")
+#: What the parabolic polar's K multiplies: the lift coefficient C_L = L/(q S), or the
+#: normal-force coefficient C_N = (L + T sin(alpha))/(q S) (agility_sim.aerodynamics).
+INDUCED_DRAG_BASES = ("lift", "normal_force")
 #: The physical kind of each field with units (agility_sim.units.UNIT_KINDS); a field not
 #: listed accepts any unit of TO_SI.
 FIELD_KINDS = {
@@ -66,6 +69,14 @@ class Aircraft:
     #: Time to change P_s states, max A/B to idle, as a model input of the point axial
     #: agility (the thesis's Fig. 21) [s]; optional in the file, default the spool time.
     ps_transition_time_s: float
+    #: One of INDUCED_DRAG_BASES; optional in the file (``aerodynamics.induced_drag_basis``),
+    #: default "lift".
+    induced_drag_basis: str = "lift"
+
+    @property
+    def drag_on_normal_force(self) -> bool:
+        """True when the polar's K multiplies C_N, not C_L."""
+        return self.induced_drag_basis == "normal_force"
 
     def aero_coefficients(self, mach) -> tuple[np.ndarray, np.ndarray]:
         """(k, *shape) array of AERO_FIELDS at ``mach``, and the clamped mask."""
@@ -208,6 +219,11 @@ def parse_aircraft(data: object, source: str, text: str = "") -> Aircraft:
     n_aero = (mach_aero.size,)
 
     aero = np.stack([r.table(f"aerodynamics.{f}", n_aero, *AERO_RANGES[f]) for f in AERO_FIELDS])
+    basis = (data.get("aerodynamics") or {}).get("induced_drag_basis", "lift")
+    if basis not in INDUCED_DRAG_BASES:
+        raise AircraftFileError(source, "aerodynamics.induced_drag_basis",
+                                f"{basis!r} is not allowed; allowed: "
+                                + ", ".join(INDUCED_DRAG_BASES))
 
     alt = r.axis("propulsion.altitude", -2000.0, 100000.0)
     mach_prop = r.axis("propulsion.mach", 0.0, 10.0)
@@ -249,6 +265,7 @@ def parse_aircraft(data: object, source: str, text: str = "") -> Aircraft:
         ps_transition_time_s=(r.quantity("controls.ps_transition_time", 1e-3, 100.0)
                               if "ps_transition_time" in (data.get("controls") or {})
                               else r.quantity("controls.spool_time", 1e-3, 100.0)),
+        induced_drag_basis=basis,
     )
     idle, mil, mx = thrust
     if np.any(idle > mil):

@@ -169,7 +169,7 @@ class Simulation:
         mach = v / atm.speed_of_sound_mps
         q = 0.5 * atm.density_kgpm3 * v**2
         t, fuel, c_prop = propulsion.thrust(ac, h, mach, thr, self.design.thrust_scale)
-        aero = aerodynamics.trim(ac, q, mach, n, w, sb, self.wing_area_m2)
+        aero = aerodynamics.trim(ac, q, mach, n, w, sb, self.wing_area_m2, t)
         return atm, mach, q, t, fuel, aero, c_prop | aero.table_clamped
 
     def _rates(self, x, n, thr, sb, bank_cos_sin, air=None):
@@ -193,7 +193,8 @@ class Simulation:
         lift_limit = coef[1] * (q * self.wing_area_m2) / w
         n = np.minimum(np.maximum(n, np.maximum(ac.load_factor_min, -lift_limit)),
                        np.minimum(ac.load_factor_max, lift_limit))
-        aero = aerodynamics.trim_coefficients(coef, c_aero, q, n, w, sb, self.wing_area_m2)
+        aero = aerodynamics.trim_coefficients(coef, c_aero, q, n, w, sb, self.wing_area_m2,
+                                              t if ac.drag_on_normal_force else None)
         rates = derivatives(v, gam, psi, w, None, n, t, aero.drag_n, aero.angle_of_attack_rad,
                             fuel, bank_cos_sin=bank_cos_sin)
         return rates, c_aero | c_prop

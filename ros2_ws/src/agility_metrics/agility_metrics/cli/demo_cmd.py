@@ -22,7 +22,7 @@ from agility_metrics.cli.common import (
     get_aircraft,
     print_json,
 )
-from agility_metrics.study.settings import SCISSORS_GEOMETRY
+from agility_metrics.study.settings import KALVISTE_CONTROLS, SCISSORS_GEOMETRY
 
 FT_S = FT_M  # ft*s -> m*s
 PER_FT2S2 = 1.0 / FT_M**2  # 1/(ft*s)^2 -> 1/(m*s)^2
@@ -61,13 +61,14 @@ def _traj(dist_key, dist_ft, second_key, second, t_s, h_ft, e_ratio, table):
 
 #: The standard card. Thesis values: METRICS.md §9 (Tables 14-19), Tables 26-30 and 32,
 #: taken where the thesis flew the same settings (library defaults: 10 g/s onset, 80 deg/s
-#: roll, 4 s spool, -2 g/s unload).
+#: roll, 4 s spool, -2 g/s unload; the combat cycles without control-rate limits, as the
+#: thesis's Kalviste runs: study.settings.KALVISTE_CONTROLS).
 CARD: tuple[Entry, ...] = (
-    Entry("combat_cycle", 0.2728, {},
+    Entry("combat_cycle", 0.2728, dict(KALVISTE_CONTROLS),
           _kalviste(28001, 0.5353, 11.5, -5134.4, -6.955e-9, "Table 14", "Table 17")),
-    Entry("combat_cycle", 0.4, {},
+    Entry("combat_cycle", 0.4, dict(KALVISTE_CONTROLS),
           _kalviste(25701, 0.5592, 11.3, 5079.1, 7.661e-9, "Table 15", "Table 18")),
-    Entry("combat_cycle", 0.8, {},
+    Entry("combat_cycle", 0.8, dict(KALVISTE_CONTROLS),
           _kalviste(24438, 0.7146, 17.0, 75056, 5.452e-10, "Table 16", "Table 19")),
     Entry("loaded_roll", 0.4, {},
           (Ref("torsional_agility_rad_s2", 14.4 * DEG_RAD, "rad/s^2", "Table 30"),

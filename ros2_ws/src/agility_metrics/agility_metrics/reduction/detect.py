@@ -41,6 +41,7 @@ KT = 1852.0 / 3600.0
 NO_PRE_MARGIN = ("combat_cycle", "scissors")
 #: trajectory maneuvers whose metrics run to the end of the data they are given
 NO_POST_MARGIN = ("scissors", "vertical_loop", "max_accel")
+PITCH_SETTLE_S = 2.0  #: margin after the pitch rate settles [s]
 HOLD_SLACK = 0.6  #: detection accepts holds of 60 % of the metric's (which decides validity)
 
 
@@ -364,7 +365,11 @@ class Detector:
         tp = TestPoint("pitch_capture", 0.0, 0.0)
         tp.marks = [(f.at(i0), "pull start")]
         if 0 <= cap < stop:
-            end = min(f.n, cap + f.k(th.pitch_hold_s))
+            # the attitude may still creep in once q is small: keep a settling margin, up to
+            # the next test point
+            later = np.flatnonzero(self.claimed[cap:])
+            limit = cap + int(later[0]) if later.size else f.n
+            end = min(limit, cap + f.k(th.pitch_hold_s + PITCH_SETTLE_S))
             dtheta = float(f.theta[end - 1] - theta0)  # the attitude once settled
             tp.marks.append((f.at(cap), f"theta held at {f.theta[cap]:.1f} deg"))
         else:

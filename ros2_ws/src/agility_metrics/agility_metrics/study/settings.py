@@ -17,6 +17,12 @@ chosen here is how each trajectory is flown, per table, from the thesis's own nu
   idle, unloads at the stated -2 g/s and spools idle -> max in 4 s x (1 + d). (Both the
   instant-power -2 g/s run, 4.3 s, and the 4-s spool run, 5.5 s, are the closest of the
   candidates to 4.8 s and 6.2 s.)
+* **Kalviste and Dorn runs (Tables 14-19): unlimited roll and g onset.** The thesis says
+  the metrics other than Eidetics' "do not account for any variations in the roll, pitch
+  (G-onset) and power rates" (Ch. IV), so its combat cycles were flown without control-rate
+  limits: roll 800 deg/s and 100 g/s (the scales' maximum, 10). With them, DT, V/V_c, CCT
+  and EA are within 8 % of Tables 14-19; at the aircraft's own 80 deg/s and 10 g/s the
+  slower roll-in costs up to 7 % in CCT and 22 % in EA (tests/test_metrics_thesis.py).
 * **Scissors geometry (Fig. 31 is missing).** One roll reversal: Table 27's times grow by
   1.8 s when the roll rate halves (12.2 vs 10.4 s), which is one 150-deg reversal (bank
   +75 -> -75 deg at 3.9 g) at 80 vs 40 deg/s; the -25/+25/+50 % times agree too
@@ -36,6 +42,8 @@ from dataclasses import dataclass, field
 
 #: 100 g/s: "unlimited" g-onset (the aircraft file's limit is 10 g/s)
 UNLIMITED_G_ONSET_SCALE = 10.0
+#: the thesis's Kalviste/Dorn combat cycles: no control-rate limits (see above)
+KALVISTE_CONTROLS = {"roll_rate_scale": 10.0, "g_onset_scale": UNLIMITED_G_ONSET_SCALE}
 SCISSORS_GEOMETRY = {"reversals": 1.0, "leg_heading_deg": 74.0}
 
 
@@ -102,7 +110,8 @@ CONTROL_SETTINGS: dict[tuple[int, str], Setting] = {
 
 #: metrics runs: the 180-deg combat cycle at the trajectory's initial condition
 METRICS_MANEUVER = "combat_cycle"
-METRICS_SETTINGS = Setting("metrics", {}, doc="combat_cycle defaults (180 deg, max power)")
+METRICS_SETTINGS = Setting("metrics", dict(KALVISTE_CONTROLS),
+                           doc="combat_cycle, 180 deg, max power, unlimited roll and g onset")
 
 ALL_SETTINGS: dict[str, Setting] = {s.name: s for s in (
     *DESIGN_SETTINGS.values(), *CONTROL_SETTINGS.values(), METRICS_SETTINGS)}

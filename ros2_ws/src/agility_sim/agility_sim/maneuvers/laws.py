@@ -34,6 +34,8 @@ class Context:
     previous: Outputs | None = None
     timers: dict[int, np.ndarray] = field(default_factory=dict)
     dt_s: float = 0.01
+    #: per-law values carried from step to step (keyed by the law's id)
+    memory: dict[int, np.ndarray] = field(default_factory=dict)
 
 
 # ---- roll laws -----------------------------------------------------------------------
@@ -131,26 +133,37 @@ class HoldLevel:
         return NORMAL_LOAD_FACTOR, np.minimum(n, out.load_factor_available)
 
 
+_ALPHA_MIN_RAD = 0.1 * DEG_RAD
+
+
 @dataclass(frozen=True)
 class PitchTo:
-    """Wings-level pitch-attitude capture, flown on the flight path.
+    """Wings-level pitch-attitude capture and hold, as an attitude command.
 
-    The attitude the aircraft will hold once steady is gamma + alpha_s, with alpha_s the
-    present alpha scaled to the steady load factor cos(gamma). The law drives that to the
-    target: n = cos(gamma) + V k (theta_t - gamma - alpha_s) / g. Feeding back the steady
-    attitude instead of theta itself avoids the algebraic loop through alpha(n).
+    The commanded attitude moves from its value at the segment start to the target theta_t
+    (the attitude at the maneuver start, the trim, plus the change) as a first-order
+    response, theta_c = theta_t - (theta_t - theta_0) exp(-k t). theta = gamma + alpha and
+    alpha follows the lift, so the law commands the lift for alpha = theta_c - gamma:
+    n_L = (theta_c - gamma) C_L_alpha q S / W, with C_L_alpha q S = L / alpha (kept from
+    the last step with |alpha| > 0.1 deg). The attitude then follows theta_c within the
+    g-onset and lift limits and holds theta_t while the flight path settles.
     """
 
     delta_theta_rad: float
-    k_theta_per_s: float = 1.5
+    k_theta_per_s: float = 3.0
 
     def __call__(self, out: Outputs, ctx: Context):
         target = ctx.start.pitch_angle_rad + self.delta_theta_rad
-        cg = np.cos(out.flight_path_angle_rad)
-        alpha_s = out.angle_of_attack_rad * cg / np.maximum(out.normal_load_factor, 0.1)
-        err = target - out.flight_path_angle_rad - alpha_s
-        n = (cg + out.true_airspeed_mps * self.k_theta_per_s * err / G0_MPS2
-             - (out.normal_load_factor - out.load_factor))
+        theta0 = ctx.segment_start.pitch_angle_rad
+        tau = np.maximum(out.time_s - ctx.segment_start.time_s, 0.0)
+        theta_c = target - (target - theta0) * np.exp(-self.k_theta_per_s * tau)
+        a = out.angle_of_attack_rad
+        lifting = np.abs(a) > _ALPHA_MIN_RAD
+        cla_qs = np.where(lifting, out.lift_n / np.where(lifting, a, 1.0),
+                          ctx.memory.get(id(self), np.inf))
+        ctx.memory[id(self)] = cla_qs
+        n = (theta_c - out.flight_path_angle_rad) * cla_qs / out.weight_n
+        n = np.where(np.isfinite(n), n, out.load_factor)
         return NORMAL_LOAD_FACTOR, np.minimum(n, out.load_factor_available)
 
 
@@ -297,7 +310,8 @@ class InputsSettled(Condition):
 
 @dataclass(frozen=True)
 class PitchCaptured(Condition):
-    """theta within tol of target and pitch rate small, held for ``hold_s``."""
+    """theta within tol of its maneuver-start value plus the change and pitch rate small,
+    held for ``hold_s``."""
 
     delta_theta_rad: float
     tol_rad: float

@@ -17,6 +17,7 @@ from agility_sim.maneuvers import laws as L
 from agility_sim.units import DEG_RAD, G0_MPS2, KT_MPS
 
 INF = math.inf
+PITCH_HOLD_MARGIN_S = 0.5  #: pitch_capture flies on this long after its capture [s]
 
 COMMON_PARAMS: dict[str, tuple[float, float, float]] = {
     # name: (default, low, high)
@@ -126,6 +127,9 @@ def _pitch_capture(p):
         L.Segment("capture", L.Bank(0.0), L.PitchTo(dth, p["gain_per_s"]),
                   L.Power(p["throttle"]), 0.0, L.PitchCaptured(dth, tol, hold_s=p["hold_s"]),
                   capture=True),
+        # held a little longer, so that a reduction from the data alone sees the whole hold
+        L.Segment("hold", L.Bank(0.0), L.PitchTo(dth, p["gain_per_s"]),
+                  L.Power(p["throttle"]), 0.0, L.After(PITCH_HOLD_MARGIN_S)),
     )
     return segs, Initial(throttle=p["throttle"])
 
@@ -184,7 +188,7 @@ MANEUVERS: dict[str, Spec] = {s.name: s for s in [
          _power_transition, ("time_s", "mach", "altitude_ft")),
     Spec("pitch_capture", "wings-level pull to capture and hold a pitch attitude "
          "(Eidetics PA)", 0.4, 10000.0,
-         {"pitch_change_deg": (30.0, -60.0, 80.0), "gain_per_s": (1.5, 0.1, 20.0),
+         {"pitch_change_deg": (30.0, -60.0, 80.0), "gain_per_s": (3.0, 0.1, 20.0),
           "trim_s": (1.0, 0.0, 60.0), "hold_s": (1.0, 0.0, 10.0), "throttle": (1.0, 0.0, 1.0)},
          _pitch_capture, ("time_s", "mach", "altitude_ft")),
     Spec("vertical_loop", "thesis trajectory #1: wings-level max-g pull to the top of a loop",

@@ -148,6 +148,9 @@ def design_of(maneuver: Maneuver) -> Design:
                   spool_time_scale=p["spool_time_scale"])
 
 
+_TRIM_ITERATIONS = 6  #: fixed point on T sin(alpha)/W; contracts by ~T/(C_L_alpha q S)
+
+
 def setup(maneuver: Maneuver, aircraft: Aircraft, dt_s: float = 0.01, mach=None,
           altitude_ft=None, design: Design | None = None) -> tuple[Simulation, SimState]:
     """The simulation and initial state of a maneuver (batch if mach/altitude are arrays)."""
@@ -171,6 +174,10 @@ def setup(maneuver: Maneuver, aircraft: Aircraft, dt_s: float = 0.01, mach=None,
     if ini.level_bank:  # the bank of a level turn, with the thrust's normal force included
         n_total = sim.outputs(state).normal_load_factor
         state = state._replace(bank_angle_rad=np.arccos(np.clip(1.0 / n_total, -1.0, 1.0)))
+    elif np.isfinite(ini.load_factor):  # wings level: the *normal* load factor (1 = level)
+        for _ in range(_TRIM_ITERATIONS):
+            excess = sim.outputs(state).normal_load_factor - ini.load_factor
+            state = state._replace(load_factor=np.minimum(state.load_factor - excess, n_hi))
     return sim, state
 
 
