@@ -257,7 +257,7 @@ class Simulation:
         # A step that ends a run is not taken: the state stays at its last valid values.
         take = active & ((flags & FLAG_ENDED) == 0)
         new = SimState(
-            time_s=state.time_s + dt, step=state.step + 1,
+            time_s=(state.step + 1) * dt, step=state.step + 1,
             true_airspeed_mps=v1, flight_path_angle_rad=x1[1], heading_rad=x1[2],
             north_m=x1[3], east_m=x1[4], altitude_m=h1, weight_n=w1,
             bank_angle_rad=inp.bank_angle_rad, load_factor=n1, throttle=inp.throttle,

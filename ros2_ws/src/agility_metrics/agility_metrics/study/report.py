@@ -52,26 +52,28 @@ KNOWN_DIFFERENCES = (
      "not the tabulated M_final 0.4240, so M_final (and probably the distance) are taken at "
      "another point than the mid point, which the thesis does not define. Ours are all at the "
      "top of the loop (gamma = 180 deg)."),
-    ("Trajectory 2 Mach and energy (Tables 24, 27)",
-     "At M 0.4 the F-99A gains energy at max g (Table 21: +1.19 kt/s), but the thesis's "
-     "scissors loses it (E 0.9525), so its trajectory code flew more normal force than its "
-     "point metrics. The aircraft is not tuned to fit; the geometry (one reversal, 74-deg "
-     "legs) only fits distance and time."),
+    ("Trajectory 2 geometry (Tables 24, 27)",
+     "Fig. 31 is missing; one roll reversal with 76-deg legs fits Table 24's distance and "
+     "time (study.settings). Mach, altitude and energy are not fitted and agree within "
+     "2.3 %, because the F-99A's polar is on the normal-force coefficient: the thesis's "
+     "max-g turns lose energy at M 0.4 although Table 21's point bleed rate is +1.19 kt/s."),
     ("Trajectory 3 control-rate studies (Table 28)",
-     "Table 25 (instant unload and power) reproduces to 1 %, so the aircraft's acceleration "
-     "is right; the 0.5-0.7 s shortfall of both Table 28 baselines lies in how the -2 g/s "
-     "unload is flown (the thesis's unload costs about twice our time per g/s: 5.8 s at "
-     "-1 g/s, 4.5 s at -3 g/s)."),
+     "Table 25 (instant unload and power) reproduces to 1.4 %, so the aircraft's acceleration "
+     "is right; Table 28's baselines are 0.4-0.7 s longer than our -2 g/s unload to 0 g "
+     "(4.4 s for 4.8, 5.5 s for 6.2) and the g-onset one dives less (-14.5 vs -11.4 deg). "
+     "The unload target is not stated: unloading to 0.1 g instead of 0 g brings every output "
+     "of both studies within 12 %, so the difference is in how the thesis flew the unload, "
+     "which we do not tune."),
     ("Herbst axial agility (Tables 7, 9)",
      "Turn and pitch agility reproduce to 0.5 % (they follow psi'' = -psi' V'/V); axial "
      "agility depends on the rate of change of thrust minus drag along the path (thrust "
      "lapse and drag rise with Mach), which the reconstructed model does not pin: the "
      "thesis's thrust and drag curves (Figs. 12-18) are missing."),
-    ("Kalviste V/Vc and Dorn EA (Tables 14-19)",
-     "Our maximum-g turns keep more speed than the thesis's (V/Vc higher), as METRICS.md "
-     "§4.1 and §9 item 9 found: the thesis's Kalviste turns need about 0.7 g more normal "
-     "force than q S C_Lmax / W. The energy integral EA is a small difference of large "
-     "numbers and changes sign where our turn gains energy."),
+    ("Kalviste and Dorn (Tables 14-19)",
+     "Flown as the thesis did, without control-rate limits (its Kalviste metrics do not "
+     "vary with roll, pitch or power rates); at the aircraft's own 80 deg/s roll and 10 g/s "
+     "the roll-in makes the cycle up to 7 % longer and EA up to 22 % lower. EA is a small "
+     "difference of large numbers and changes sign where the turn gains energy."),
     ("Eidetics axial agility vs power-transition time (Table 32)",
      "The thesis's Delta P_s = 586.4 ft/s is not the Table 10 state pair (381 ft/s at 1 g, "
      "190.7 ft/s^2 over 2 s); its states are not stated. We use the Table 10 states with the "

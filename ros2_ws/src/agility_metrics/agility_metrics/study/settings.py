@@ -25,14 +25,12 @@ chosen here is how each trajectory is flown, per table, from the thesis's own nu
   slower roll-in costs up to 7 % in CCT and 22 % in EA (tests/test_metrics_thesis.py).
 * **Scissors geometry (Fig. 31 is missing).** One roll reversal: Table 27's times grow by
   1.8 s when the roll rate halves (12.2 vs 10.4 s), which is one 150-deg reversal (bank
-  +75 -> -75 deg at 3.9 g) at 80 vs 40 deg/s; the -25/+25/+50 % times agree too
-  (11.0/9.9/9.7 s predicted 11.0/10.0/9.8). The turn legs (74 deg of heading each) minimise
-  the summed squared relative error of radial distance and time against Table 24's baseline
-  (grid 71-77 deg: 3,807 ft +5.5 %, 9.89 s -4.9 %; see :func:`calibrate_scissors`). Mach,
-  altitude and energy cannot be matched by the geometry: at M 0.4 the F-99A gains energy at
-  max g (Table 21's bleed rate is +1.19 kt/s) whereas the thesis's scissors loses it
-  (E 0.9525), so its trajectory code evidently flew more normal force than its point
-  metrics (METRICS.md §9 item 9).
+  +75 -> -75 deg at 3.9 g) at 80 vs 40 deg/s. The turn legs (76 deg of heading each)
+  minimise the summed squared relative error of radial distance and time against Table
+  24's baseline (grid 60-88 deg: 3,604 ft -0.2 %, 10.33 s -0.7 %; see
+  :func:`calibrate_scissors`). Mach, altitude and energy are not fitted and agree too
+  (M 0.3452 vs 0.3374, 10,246 vs 10,224 ft, E 0.9616 vs 0.9525), since the F-99A's polar
+  is on the normal-force coefficient (f99a.md).
 """
 
 from __future__ import annotations
@@ -44,7 +42,7 @@ from dataclasses import dataclass, field
 UNLIMITED_G_ONSET_SCALE = 10.0
 #: the thesis's Kalviste/Dorn combat cycles: no control-rate limits (see above)
 KALVISTE_CONTROLS = {"roll_rate_scale": 10.0, "g_onset_scale": UNLIMITED_G_ONSET_SCALE}
-SCISSORS_GEOMETRY = {"reversals": 1.0, "leg_heading_deg": 74.0}
+SCISSORS_GEOMETRY = {"reversals": 1.0, "leg_heading_deg": 76.0}
 
 
 @dataclass(frozen=True)
