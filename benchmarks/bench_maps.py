@@ -1,8 +1,9 @@
 """Benchmark: a 25-Mach x 8-altitude DT / V/V_c / CCT map (200 combat cycles).
 
 Flies the map once as one batch (the batch core) and once aircraft by aircraft, in the same
-run, and prints both times and their ratio. Goals (issue 3): at least 20x from batching
-and under 5 s for the batch on a 2-core machine. A benchmark, not a test.
+run, at the envelope maps' integration step (MAP_DT_S, 0.02 s), and prints both times and
+their ratio, and the batch at the flights' 0.01 s for reference. Goals (issue 3): at least
+20x from batching and under 5 s for the batch on a 2-core machine. A benchmark, not a test.
 
 The one-at-a-time pass takes minutes, so by default it flies an evenly spread sample of
 the grid and scales its mean time to 200 (printed as such); ``--full`` flies all 200.
@@ -20,6 +21,7 @@ import os
 import time
 
 import numpy as np
+from agility_metrics.envelope.trajectory_charts import MAP_DT_S
 from agility_metrics.maneuver_metrics import compute_maneuver_metrics, metric_context
 from agility_sim.aircraft import load_aircraft
 from agility_sim.maneuvers import build_maneuver, fly
@@ -46,7 +48,7 @@ def main() -> int:
     n = mach.size
 
     t0 = time.perf_counter()
-    run = fly(man, ac, mach=mach, altitude_ft=alt)
+    run = fly(man, ac, MAP_DT_S, mach=mach, altitude_ft=alt)
     t_fly = time.perf_counter() - t0
     batch = [reduce(ac, man, run.single(i)) for i in range(n)]
     t_batch = time.perf_counter() - t0
@@ -55,20 +57,30 @@ def main() -> int:
     idx = np.arange(n) if args.full else np.unique(np.linspace(0, n - 1, args.sample).astype(int))
     t0 = time.perf_counter()
     for i in idx:
-        single = fly(man, ac, mach=float(mach[i]), altitude_ft=float(alt[i]))
+        single = fly(man, ac, MAP_DT_S, mach=float(mach[i]), altitude_ft=float(alt[i]))
         one = reduce(ac, man, single.single())
         for a, b in zip(one, batch[i], strict=True):
             assert (math.isnan(a) and math.isnan(b)) or math.isclose(a, b, rel_tol=1e-9), (i, a, b)
     t_single = (time.perf_counter() - t0) * n / idx.size
 
+    t0 = time.perf_counter()
+    fine = fly(man, ac, 0.01, mach=mach, altitude_ft=alt)
+    fine_rows = [reduce(ac, man, fine.single(i)) for i in range(n)]
+    t_fine = time.perf_counter() - t0
+    dev = max((abs(a / b - 1.0) for ra, rb in zip(batch, fine_rows, strict=True)
+               for a, b in zip(ra, rb, strict=True) if math.isfinite(a) and math.isfinite(b)),
+              default=math.nan)
+
     valid = sum(all(math.isfinite(v) for v in row) for row in batch)
     print(f"map: {MACHS.size} Mach x {ALTS_FT.size} altitudes = {n} combat cycles "
           f"({valid} with DT, V/Vc and CCT), {steps} steps of the longest, {os.cpu_count()} cores")
-    print(f"batched:       {t_batch:7.2f} s  (fly {t_fly:.2f} s + metrics "
+    print(f"batched:       {t_batch:7.2f} s  (dt {MAP_DT_S} s; fly {t_fly:.2f} s + metrics "
           f"{t_batch - t_fly:.2f} s)")
     label = "all 200" if args.full else f"{idx.size} flown, scaled to {n}"
     print(f"one at a time: {t_single:7.2f} s  ({label})")
     print(f"ratio:         {t_single / t_batch:7.1f} x   (goals: >= 20 x, batch < 5 s)")
+    print(f"at dt 0.01 s:  {t_fine:7.2f} s batched; DT, V/Vc, CCT differ from the "
+          f"{MAP_DT_S} s map by {100 * dev:.2f} % at most")
     return 0
 
 

@@ -14,6 +14,7 @@ import subprocess
 
 import pytest
 from agility_metrics.envelope import check_grid, make_envelope
+from agility_metrics.envelope.trajectory_charts import MAP_DT_S
 from agility_metrics.maneuver_metrics import compute_maneuver_metrics, metric_context
 from agility_metrics.point_metrics import point_metrics
 from agility_sim.aircraft import load_aircraft
@@ -112,14 +113,16 @@ def test_combat_cycle_map_equals_single_flights(f99a, charts):
     rows = _rows(out / "dt_alt_mach.csv")
     man = build_maneuver("combat_cycle", {"max_time_s": 30.0})
     for alt, mach in ((10000.0, 0.5), (20000.0, 0.9)):
-        h = fly(man, f99a, mach=mach, altitude_ft=alt).single()
-        m = compute_maneuver_metrics(man.name, h, None, metric_context(f99a, man.name, h,
-                                                                      man.params))
         r = _value(rows, altitude_ft=alt, mach=mach)
-        assert float(r["dt_ft_s"]) == pytest.approx(m["dt_m_s"].value / FT, rel=1e-9)
-        assert float(r["v_over_vc"]) == pytest.approx(m["v_over_vc"].value, rel=1e-9)
-        assert float(r["combat_cycle_time_s"]) == pytest.approx(
-            m["combat_cycle_time_s"].value, rel=1e-9)
+        # the same flight alone at the map's step, and at the flights' 0.01 s (within 0.6 %)
+        for dt, rel in ((MAP_DT_S, 1e-9), (0.01, 6e-3)):
+            h = fly(man, f99a, dt, mach=mach, altitude_ft=alt).single()
+            m = compute_maneuver_metrics(man.name, h, None, metric_context(f99a, man.name, h,
+                                                                          man.params))
+            assert float(r["dt_ft_s"]) == pytest.approx(m["dt_m_s"].value / FT, rel=rel)
+            assert float(r["v_over_vc"]) == pytest.approx(m["v_over_vc"].value, rel=rel)
+            assert float(r["combat_cycle_time_s"]) == pytest.approx(
+                m["combat_cycle_time_s"].value, rel=rel)
 
 
 def test_fixed_g_dt_is_a_level_turn_at_that_g(charts):

@@ -25,6 +25,10 @@ from agility_metrics.point import load_factor_available
 
 DEG = math.pi / 180.0
 MAX_TIME_S = 30.0  #: cap on each run (points that cannot regain speed stop here)
+#: integration step of the maps [s]: twice the flights' 0.01 s, so a map takes half the
+#: time; DT, V/V_c and CCT stay within 0.6 % of the 0.01-s values (median 0.1 %; tested in
+#: tests/test_metrics_envelope.py)
+MAP_DT_S = 0.02
 
 
 def _progress(desc: str, enabled: bool):
@@ -74,7 +78,7 @@ def fly_combat_cycles(ac: Aircraft, alt_ft: np.ndarray, machs: np.ndarray,
     man = build_maneuver("combat_cycle", {"max_time_s": MAX_TIME_S})
     cb, close = _progress("combat cycles", progress)
     try:
-        run = fly(man, ac, mach=mm[ok], altitude_ft=aa[ok], progress=cb)
+        run = fly(man, ac, MAP_DT_S, mach=mm[ok], altitude_ft=aa[ok], progress=cb)
     finally:
         close()
     for b, (i, j) in enumerate(idx):
@@ -162,7 +166,7 @@ def fly_fixed_g_turns(ac: Aircraft, h_m: float, machs: np.ndarray, load_factors,
                               initial=Initial(throttle=1.0))
     cb, close = _progress("fixed-g turns", progress)
     try:
-        run = fly(man, ac, mach=m_grid[ok], altitude_ft=np.full(n_cmd.shape, h_m / FT_M),
+        run = fly(man, ac, MAP_DT_S, mach=m_grid[ok], altitude_ft=np.full(n_cmd.shape, h_m / FT_M),
                   progress=cb)
     finally:
         close()
