@@ -36,10 +36,16 @@ def test_full_matrix_has_every_cell_of_the_thesis():
 
 
 def test_batched_flight_equals_single_flights(f99a):
+    """Design scales and weights vary within one batch; each run equals its single flight."""
     specs = [s for s in reduced_matrix(trajectories=(3,), metrics=False)
-             if s.family == "design" and "weight_lb" not in s.params]
+             if s.family == "design"]
+    assert len(group_runs(specs)) == 1
+    weights = {s.params.get("weight_lb", 0.0) for s in specs}
+    assert len(weights) >= 3  # the aircraft file's, and W/S and T/W modes with W changed
     batch = fly_batch(specs, f99a)
-    for s, b in zip(specs[:2], batch[:2], strict=True):
+    heavy = next(i for i, s in enumerate(specs) if s.params.get("weight_lb", 0.0) > 20000.0)
+    for i in (0, 1, heavy):
+        s, b = specs[i], batch[i]
         one = fly_one(s, f99a)
         assert b.completed and one.completed
         for k in ("time_s", "north_m", "altitude_m", "true_airspeed_mps"):

@@ -1,8 +1,8 @@
 """Headless study runs: the core flown directly, in numpy batches.
 
-Runs that differ only in Mach and in the per-aircraft design scales of
+Runs that differ only in Mach, weight and the per-aircraft design scales of
 :class:`agility_sim.state.Design` (thrust, wing area, roll rate, g-onset, spool time) fly as
-one batch; the weight and the maneuver parameters are per batch.
+one batch; the other maneuver parameters are per batch.
 """
 
 from __future__ import annotations
@@ -20,6 +20,8 @@ from agility_sim.state import Design
 from agility_metrics.study.matrix import RunSpec
 
 DESIGN_FIELDS = Design._fields
+#: parameters that may differ between the aircraft of one batch
+PER_AIRCRAFT = (*DESIGN_FIELDS, "weight_lb")
 DT_S = 0.01
 
 
@@ -42,7 +44,7 @@ def event_dict(e: Event) -> dict:
 
 def batch_key(spec: RunSpec) -> tuple:
     """Runs with equal keys can fly in one batch."""
-    common = tuple(sorted((k, v) for k, v in spec.params.items() if k not in DESIGN_FIELDS))
+    common = tuple(sorted((k, v) for k, v in spec.params.items() if k not in PER_AIRCRAFT))
     return (spec.maneuver, spec.altitude_ft, common)
 
 
@@ -63,7 +65,7 @@ def fly_batch(specs: Sequence[RunSpec], aircraft: Aircraft, dt_s: float = DT_S) 
     key = batch_key(first)
     if any(batch_key(s) != key for s in specs):
         raise ValueError("fly_batch: runs of different batch keys")
-    common = {k: v for k, v in first.params.items() if k not in DESIGN_FIELDS}
+    common = {k: v for k, v in first.params.items() if k not in PER_AIRCRAFT}
     man = build_maneuver(first.maneuver, common, mach=first.mach, altitude_ft=first.altitude_ft)
     for s in specs:  # range-check every run's own parameters as a single run would
         build_maneuver(s.maneuver, s.params, mach=s.mach, altitude_ft=s.altitude_ft)
@@ -71,8 +73,9 @@ def fly_batch(specs: Sequence[RunSpec], aircraft: Aircraft, dt_s: float = DT_S) 
     design = Design(**{f: np.array([float(s.params.get(f, getattr(d0, f))) for s in specs])
                        for f in DESIGN_FIELDS})
     mach = np.array([s.mach for s in specs])
+    weight_lb = np.array([float(s.params.get("weight_lb", 0.0)) for s in specs])
     t0 = time.perf_counter()
-    run = fly(man, aircraft, dt_s=dt_s, mach=mach, design=design)
+    run = fly(man, aircraft, dt_s=dt_s, mach=mach, design=design, weight_lb=weight_lb)
     wall = (time.perf_counter() - t0) / len(specs)
     out = []
     for i, s in enumerate(specs):

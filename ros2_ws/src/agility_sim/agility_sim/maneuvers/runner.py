@@ -152,13 +152,16 @@ _TRIM_ITERATIONS = 6  #: fixed point on T sin(alpha)/W; contracts by ~T/(C_L_alp
 
 
 def setup(maneuver: Maneuver, aircraft: Aircraft, dt_s: float = 0.01, mach=None,
-          altitude_ft=None, design: Design | None = None) -> tuple[Simulation, SimState]:
-    """The simulation and initial state of a maneuver (batch if mach/altitude are arrays)."""
+          altitude_ft=None, design: Design | None = None,
+          weight_lb=None) -> tuple[Simulation, SimState]:
+    """The simulation and initial state of a maneuver (batch if mach/altitude/weight are
+    arrays). ``weight_lb`` (per aircraft, <= 0 = the aircraft file's) overrides the
+    maneuver's ``weight_lb`` parameter."""
     sim = Simulation(aircraft, design or design_of(maneuver), dt_s)
     h = np.asarray(maneuver.altitude_ft if altitude_ft is None else altitude_ft, float) * FT_M
     m = np.asarray(maneuver.mach if mach is None else mach, float)
-    w_lb = maneuver.params["weight_lb"]
-    w = aircraft.weight_n if w_lb <= 0 else w_lb * LBF_N
+    w_lb = np.asarray(maneuver.params["weight_lb"] if weight_lb is None else weight_lb, float)
+    w = np.where(w_lb <= 0, aircraft.weight_n, w_lb * LBF_N)
     state = sim.initial_state(h, m, throttle=maneuver.initial.throttle, weight_n=w)
     ini = maneuver.initial
     n = np.full(np.shape(state.time_s), ini.load_factor)
@@ -216,9 +219,11 @@ class FlightRun:
 
 
 def fly(maneuver: Maneuver, aircraft: Aircraft, dt_s: float = 0.01, mach=None,
-        altitude_ft=None, design: Design | None = None, progress=None) -> FlightRun:
-    """Fly ``maneuver`` with the core alone (one aircraft, or a batch over mach/altitude)."""
-    sim, state = setup(maneuver, aircraft, dt_s, mach, altitude_ft, design)
+        altitude_ft=None, design: Design | None = None, progress=None,
+        weight_lb=None) -> FlightRun:
+    """Fly ``maneuver`` with the core alone (one aircraft, or a batch over mach, altitude,
+    design scales and weight; see :func:`setup`)."""
+    sim, state = setup(maneuver, aircraft, dt_s, mach, altitude_ft, design, weight_lb)
     runner = ManeuverRunner(maneuver, dt_s)
     out = sim.outputs(state)
     events = runner.start(out)
