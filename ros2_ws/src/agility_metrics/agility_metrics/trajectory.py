@@ -17,7 +17,9 @@ def trajectory_outputs(h: Mapping[str, np.ndarray]) -> dict[str, float]:
 
     ``downrange_m`` is the distance along the initial heading, ``radial_distance_m`` the
     straight-line horizontal distance from the start point, ``energy_ratio`` h_e,end/h_e,0,
-    ``turn_rate_rad_s`` the mean turn rate (heading change over time).
+    ``turn_rate_rad_s`` the mean turn rate (heading change over time). A record whose
+    flight-path angle reaches 180 deg (a loop) also gets its values at the top of the loop,
+    the thesis's "mid" point of trajectory 1 (:func:`loop_top_outputs`).
     """
     t = np.asarray(h["time_s"])
     n = np.asarray(h["north_m"]) - h["north_m"][0]
@@ -39,4 +41,29 @@ def trajectory_outputs(h: Mapping[str, np.ndarray]) -> dict[str, float]:
         "energy_ratio": float(he[-1] / he[0]),
         "altitude_change_max_m": float(np.max(np.abs(np.asarray(h["altitude_m"])
                                                      - h["altitude_m"][0]))),
+        **loop_top_outputs(h),
     }
+
+
+def loop_top_outputs(h: Mapping[str, np.ndarray]) -> dict[str, float]:
+    """At the first gamma = 180 deg (interpolated between samples): ``time_mid_s`` from the
+    start, ``altitude_mid_m``, ``mach_mid``, ``downrange_mid_m`` and ``energy_ratio_mid``
+    (h_e,mid/h_e,0); empty if gamma never reaches 180 deg."""
+    gam = np.asarray(h["flight_path_angle_rad"], dtype=float)
+    k = int(np.argmax(gam >= np.pi))
+    if gam[k] < np.pi:
+        return {}
+    f = 0.0 if k == 0 else (np.pi - gam[k - 1]) / (gam[k] - gam[k - 1])
+    j = max(k - 1, 0)
+
+    def at(name: str) -> float:
+        x = np.asarray(h[name], dtype=float)
+        return float(x[j] + f * (x[k] - x[j]))
+
+    t = np.asarray(h["time_s"], dtype=float)
+    psi0 = float(h["heading_rad"][0])
+    down = ((at("north_m") - float(h["north_m"][0])) * np.cos(psi0)
+            + (at("east_m") - float(h["east_m"][0])) * np.sin(psi0))
+    return {"time_mid_s": at("time_s") - float(t[0]), "altitude_mid_m": at("altitude_m"),
+            "mach_mid": at("mach"), "downrange_mid_m": float(down),
+            "energy_ratio_mid": at("specific_energy_m") / float(h["specific_energy_m"][0])}

@@ -45,13 +45,12 @@ BASELINES = ((23, "tw_w_fixed"), (24, "tw_w_fixed"), (25, "tw_w_fixed"), (26, "g
 
 #: why the reproduction differs where it does (mechanisms; the numbers are in the tables)
 KNOWN_DIFFERENCES = (
-    ("Trajectory 1 distance and Mach (Tables 23, 26)",
-     "The thesis's down-range distances are V-shaped with their minimum at the baseline in "
-     "all four design modes, which x at the top of a loop is not. Its own Table 23 baseline "
-     "is inconsistent: h_mid 12,940 ft with E_mid/E_0 0.7174 implies M 0.377 at the mid point, "
-     "not the tabulated M_final 0.4240, so M_final (and probably the distance) are taken at "
-     "another point than the mid point, which the thesis does not define. Ours are all at the "
-     "top of the loop (gamma = 180 deg)."),
+    ("Trajectory 1 points (Tables 23, 26)",
+     "M_final and the down-range distance are at the end of the loop (gamma = 360 deg), "
+     "time, altitude and energy at its mid point, the top, as the thesis's column names say "
+     "(its h_mid and E_mid give M 0.377 at the top, not the tabulated M_final 0.4240). The "
+     "down-range distance at the loop's end is the most sensitive output: it is what is "
+     "left of two nearly cancelling halves of the loop."),
     ("Trajectory 2 geometry (Tables 24, 27)",
      "Fig. 31 is missing; one roll reversal with 76-deg legs fits Table 24's distance and "
      "time (study.settings). Mach, altitude and energy are not fitted and agree within "

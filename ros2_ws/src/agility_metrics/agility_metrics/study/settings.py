@@ -9,6 +9,13 @@ chosen here is how each trajectory is flown, per table, from the thesis's own nu
   than any stated limit. max_accel with max power from the start and a 100 g/s unload
   reproduces Table 25's baseline (3.93 s vs 3.9, gamma -18.7 vs -18.8 deg, 9,713 vs 9,707
   ft, 1,483 vs 1,467.5 ft, E 1.179 vs 1.18). Unlimited = 100 g/s (g_onset_scale 10).
+* **Trajectory 1's points (Tables 23, 26).** The columns say "M_final" but "Time_mid",
+  "Altitude_mid" and "Ratio of Mid to Initial Energy": the loop is flown to its end
+  (gamma = 360 deg), M and the down-range distance are taken there and the rest at the mid
+  point, the top (gamma = 180 deg). The thesis's own numbers require it: h_mid 12,940 ft
+  with E_mid/E_0 0.7174 is M 0.377 at the top, not 0.4240; at the loop's end the F-99A
+  has M 0.419 (Table 23: 0.4240) and 1,250 ft down-range (1,402.6); at the top the
+  down-range distance is 838 ft.
 * **Table 26 (trajectory 1, g-onset):** the stated 10 g/s limit, scaled by 1 + d.
 * **Table 27 (trajectory 2, roll rate):** its baseline equals Table 24's, so the same
   settings, roll rate 80 deg/s scaled by 1 + d.
@@ -60,8 +67,8 @@ class Trajectory:
 
 TRAJECTORIES: dict[int, Trajectory] = {
     1: Trajectory(1, "Vertical loop", "vertical_loop", 0.8, 10000.0,
-                  {"distance": "downrange_m", "mach": "mach", "time": "time_s",
-                   "altitude": "altitude_m", "energy": "energy_ratio"}),
+                  {"distance": "downrange_m", "mach": "mach", "time": "time_mid_s",
+                   "altitude": "altitude_mid_m", "energy": "energy_ratio_mid"}),
     2: Trajectory(2, "Scissors", "scissors", 0.4, 10000.0,
                   {"distance": "radial_distance_m", "mach": "mach", "time": "time_s",
                    "altitude": "altitude_m", "energy": "energy_ratio"}),

@@ -191,9 +191,9 @@ MANEUVERS: dict[str, Spec] = {s.name: s for s in [
          {"pitch_change_deg": (30.0, -60.0, 80.0), "gain_per_s": (3.0, 0.1, 20.0),
           "trim_s": (1.0, 0.0, 60.0), "hold_s": (1.0, 0.0, 10.0), "throttle": (1.0, 0.0, 1.0)},
          _pitch_capture, ("time_s", "mach", "altitude_ft")),
-    Spec("vertical_loop", "thesis trajectory #1: wings-level max-g pull to the top of a loop",
-         0.8, 10000.0,
-         {"load_factor": (INF, 1.0, INF), "stop_gamma_deg": (180.0, 1.0, 360.0),
+    Spec("vertical_loop", "thesis trajectory #1: wings-level max-g loop (its mid point is "
+         "the top)", 0.8, 10000.0,
+         {"load_factor": (INF, 1.0, INF), "stop_gamma_deg": (360.0, 1.0, 360.0),
           "throttle": (1.0, 0.0, 1.0)},
          _vertical_loop, ("downrange_ft", "mach", "time_s", "altitude_ft", "energy_ratio")),
     Spec("scissors", "thesis trajectory #2: max-g level turns with roll reversals", 0.4, 10000.0,
