@@ -117,12 +117,18 @@ def test_g_onset_limit(f99a):
 def test_load_factor_limits_structural_and_lift(f99a):
     sim = Simulation(f99a)
     fast = sim.initial_state(ALT_M, 0.8)  # above the corner: n_max binds
-    n = _series(_fly(sim, fast, make_commands(normal_value=20.0), 120), "load_factor")
-    assert np.max(n) == 10.0
+    # n_max and n_min hold the *normal* load factor (L + T sin(alpha))/W
+    states = _fly(sim, fast, make_commands(normal_value=20.0), 120)
+    n_normal = np.array([float(sim.outputs(s).normal_load_factor) for s in states])
+    assert np.max(n_normal) == pytest.approx(10.0, abs=1e-9)
+    assert np.max(_series(states, "load_factor")) < 9.8  # thrust supplies the rest
     assert int(sim.step(fast._replace(load_factor=np.asarray(10.0)),
                         make_commands(normal_value=20.0)).flags) & FLAG_G_LIMITED
-    n = _series(_fly(sim, fast, make_commands(normal_value=-20.0), 120), "load_factor")
-    assert np.min(n) == -3.0
+    states = _fly(sim, fast, make_commands(normal_value=-20.0), 120)
+    n_normal = np.array([float(sim.outputs(s).normal_load_factor) for s in states])
+    # (pushing, the limit is taken from the step's start: it lags the speed by a step)
+    assert np.min(n_normal) == pytest.approx(-3.0, abs=2e-4)
+    assert np.min(n_normal) >= -3.0 - 1e-9
     slow = sim.initial_state(ALT_M, 0.4)  # below the corner: C_Lmax q S / W binds
     states = _fly(sim, slow, make_commands(normal_value=20.0), 60)
     out = [sim.outputs(s) for s in states]
@@ -143,8 +149,10 @@ MANEUVER_MACHS = np.array([0.3, 0.55, 0.8])
 @pytest.mark.parametrize("name", ["combat_cycle", "vertical_loop", "scissors", "loaded_roll",
                                   "pitch_capture"])
 def test_load_factor_never_exceeds_available(f99a, name):
-    """Along every recorded step, min-limit <= N_z <= min(n_max, C_Lmax q S / W), and
-    C_L <= C_Lmax(M): also while the speed bleeds at the lift limit."""
+    """Along every recorded step, N_z = L/W <= C_Lmax q S / W (C_L <= C_Lmax(M)) and the
+    normal load factor (L + T sin(alpha))/W within [n_min, n_max]: also while the speed
+    bleeds at the lift limit. The available N_z output is the smaller of the lift limit and
+    the N_z at which the normal load factor is n_max (checked by substitution)."""
     run = fly(build_maneuver(name, {"max_time_s": 10.0}), f99a, mach=MANEUVER_MACHS,
               altitude_ft=np.full(MANEUVER_MACHS.size, 10000.0))
     for i in range(MANEUVER_MACHS.size):
@@ -152,10 +160,20 @@ def test_load_factor_never_exceeds_available(f99a, name):
         n, q, mach = h["load_factor"], h["dynamic_pressure_pa"], h["mach"]
         cl_max = f99a.aero(mach)[0][1]
         lift_limit = cl_max * q * f99a.wing_area_m2 / h["weight_n"]
-        available = np.minimum(f99a.load_factor_max, lift_limit)
-        np.testing.assert_allclose(h["load_factor_available"], available, rtol=1e-12)
+        avail = h["load_factor_available"]
+        # at the available N_z, either C_L = C_Lmax or the normal load factor is n_max
+        cla_qs = f99a.aero(mach)[0][0] * q * f99a.wing_area_m2
+        normal_at = avail + h["thrust_n"] * np.sin(avail * h["weight_n"] / cla_qs) / h[
+            "weight_n"]
+        at_lift = np.isclose(avail, lift_limit, rtol=1e-12)
+        at_struct = np.isclose(normal_at, f99a.load_factor_max, rtol=1e-9)
+        assert np.all(at_lift | at_struct) and np.all(avail <= lift_limit * (1 + 1e-12))
+        assert np.all(normal_at <= f99a.load_factor_max * (1 + 1e-9))
+        available = avail
         assert np.all(n <= available * (1 + 1e-12))
-        assert np.all(n >= np.maximum(f99a.load_factor_min, -lift_limit) * (1 + 1e-12))
+        assert np.all(h["normal_load_factor"] <= f99a.load_factor_max * (1 + 1e-9))
+        assert np.all(h["normal_load_factor"] >= f99a.load_factor_min * (1 + 1e-9))
+        assert np.all(n >= -lift_limit * (1 + 1e-12))
         assert np.all(h["lift_n"] / (q * f99a.wing_area_m2) <= cl_max * (1 + 1e-12))
         if name in ("combat_cycle", "vertical_loop", "scissors"):
             # the limit was flown (while accelerating, "max available" is commanded from

@@ -242,12 +242,14 @@ def test_energy_agility_and_a_lat_tables_17_to_19(cycles, mach):
 
 @pytest.mark.parametrize("mach", MACHS)
 def test_control_rate_limits_slow_the_cycle(cycles, limited_cycles, mach):
-    """The aircraft's own roll and g-onset limits make every cycle longer, and its DT and
-    V/V_c stay within 10 % of the thesis even so (EA, an integral, moves more)."""
+    """The aircraft's own roll and g-onset limits make every cycle longer; V/V_c stays within
+    10 % of the thesis even so, DT within 20 % (the 80 deg/s roll-in to ~80 deg of bank
+    takes about 1 s of the turn; at M 0.8 DT is 15 % higher)."""
     slow, fast = limited_cycles[mach], cycles[mach]
     assert slow["combat_cycle_time_s"].value > fast["combat_cycle_time_s"].value
     assert slow["turn_time_s"].value > fast["turn_time_s"].value
-    _check(limited_cycles, mach, "dt_m_s", 0, 0.10, 1 / FT)
+    assert slow["dt_m_s"].value > fast["dt_m_s"].value
+    _check(limited_cycles, mach, "dt_m_s", 0, 0.20, 1 / FT)
     _check(limited_cycles, mach, "v_over_vc", 1, 0.10)
 
 

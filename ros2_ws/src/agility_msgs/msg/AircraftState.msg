@@ -4,7 +4,7 @@
 
 # Limit and flag bits (bitwise OR in `flags`).
 uint32 FLAG_LIFT_LIMITED = 1         # load factor clamped by C_Lmax * q * S / W
-uint32 FLAG_G_LIMITED = 2            # load factor clamped by the structural limit n_max
+uint32 FLAG_G_LIMITED = 2            # load factor clamped by the structural limit n_max (on the normal load factor)
 uint32 FLAG_ROLL_RATE_LIMITED = 4    # roll rate clamped by the roll-rate limit
 uint32 FLAG_G_ONSET_LIMITED = 8      # load-factor rate clamped by the g-onset limit
 uint32 FLAG_COMMAND_REJECTED = 16    # last command was malformed (NaN or out of range) and was clamped
@@ -35,7 +35,7 @@ float64 pitch_angle_rad              # pitch attitude theta (zero sideslip) [rad
 float64 load_factor                  # load factor N_z = L/W in wind axes [-]
 float64 normal_load_factor           # normal load factor (L + T sin alpha)/W, what turns the flight path [-]
 float64 load_factor_rate_per_s       # rate of the load factor N_z over the last step [1/s]
-float64 load_factor_available        # min(n_max, C_Lmax q S / W) [-]
+float64 load_factor_available        # largest N_z: C_Lmax q S / W, or where the normal load factor reaches n_max [-]
 float64 lift_n                       # lift L [N]
 float64 drag_n                       # drag D, including speed brake [N]
 float64 thrust_n                     # installed thrust T [N]

@@ -1,8 +1,10 @@
 """Trimmed aerodynamics: linear C_L(alpha), parabolic polar, speed brake, lift limit.
 
-The simulator's load-factor state is the thesis's N_z = L/W (wind axes), held within
-min(n_max, C_Lmax q S / W). Thrust acts along the body axis at alpha, so the total normal
-force that turns the flight path is N = L + T sin(alpha) (agility_sim.eom).
+The simulator's load-factor state is the thesis's N_z = L/W (wind axes). Thrust acts along
+the body axis at alpha, so the total normal force that turns the flight path is
+N = L + T sin(alpha) (agility_sim.eom). The lift limit holds L <= C_Lmax q S; the
+structural limit n_max holds the total normal load factor N/W, what the airframe and the
+pilot feel (:func:`state_limits`).
 
 The polar is C_D = C_D0 + K C^2 + C_D,SB * speedbrake, where C is the lift coefficient
 C_L = L/(q S) (``induced_drag_basis: lift``, the physical default) or the normal-force
@@ -46,8 +48,37 @@ def limits_from_lift(ac: Aircraft, lift_load_factor):
     return n_max, n_min, lift_load_factor < ac.load_factor_max
 
 
+def lift_for_normal(normal_load_factor, thrust_over_weight, alpha_per_load_factor):
+    """The N_z = L/W whose total normal load factor N_z + (T/W) sin(b N_z) is the given
+    one, b = W / (C_L_alpha q S) the angle of attack per unit N_z (small-angle start, then
+    two Newton steps: converged to ~1e-10 for alpha up to 40 deg)."""
+    tw, b = thrust_over_weight, alpha_per_load_factor
+    n = normal_load_factor / (1.0 + tw * b)
+    for _ in range(2):
+        n = n - (n + tw * np.sin(b * n) - normal_load_factor) / (1.0 + tw * b * np.cos(b * n))
+    return n
+
+
+def state_limits(ac: Aircraft, lift_load_factor, thrust_n, weight_n, cla_qs_n):
+    """The simulator's available (max, min) N_z = L/W and whether the max is lift-limited.
+
+    The lift limit is on L: |N_z| <= C_Lmax q S / W (``lift_load_factor``). The structural
+    limits n_max and n_min are on the total normal load factor (L + T sin(alpha))/W, what
+    the airframe and the pilot feel: N_z <= the L/W at which it reaches n_max
+    (:func:`lift_for_normal`; ``cla_qs_n`` = C_L_alpha q S [N/rad]).
+    """
+    tw, b = thrust_n / weight_n, weight_n / cla_qs_n
+    struct_hi = lift_for_normal(ac.load_factor_max, tw, b)
+    struct_lo = lift_for_normal(ac.load_factor_min, tw, b)
+    n_max = np.minimum(struct_hi, lift_load_factor)
+    n_min = np.maximum(struct_lo, -lift_load_factor)
+    return n_max, n_min, lift_load_factor < struct_hi
+
+
 def load_factor_limits(ac: Aircraft, dynamic_pressure_pa, mach, weight_n, wing_area_m2):
-    """Available (max, min) normal load factor and whether each is lift-limited."""
+    """The energy-maneuverability available load factor n_i = min(n_max, C_Lmax q S / W)
+    (and its negative counterpart) and whether each is lift-limited: thrust's normal
+    component left out, as in the thesis's point metrics (agility_metrics.point)."""
     clmax = ac.aero.fields(mach)[0][1]
     return limits_from_lift(ac, clmax * dynamic_pressure_pa * wing_area_m2 / weight_n)
 

@@ -5,9 +5,10 @@ Order within a step (the models are called in this fixed order):
   2. RK4 integrates the point mass; in each stage, with the inputs interpolated linearly
      across the step: atmosphere -> propulsion -> aerodynamics (trim alpha, which needs
      T sin(alpha), hence thrust first) -> equations of motion. In every stage the load
-     factor is held within the available one at that stage's dynamic pressure,
-     min(n_max, C_Lmax q S / W), and so is the load-factor state at the step's end: N_z
-     never exceeds it, also while the speed bleeds at the lift limit;
+     factor is held within the available one at that stage (C_L <= C_Lmax, and the
+     normal load factor (L + T sin(alpha))/W within [n_min, n_max];
+     aerodynamics.state_limits), and so is the load-factor state at the step's end, also
+     while the speed bleeds at the lift limit;
   3. end conditions (Mach limit, ground, low speed) freeze the aircraft that meet them;
   4. derived quantities (:func:`Simulation.outputs`) are computed on demand.
 
@@ -99,7 +100,9 @@ class Simulation:
         self.dt_s = float(dt_s)
         d = self.design
         self.wing_area_m2 = aircraft.wing_area_m2 * np.asarray(d.wing_area_scale, dtype=float)
-        self._cl_max = Table1D(aircraft.aero.x, aircraft.aero.y[AERO_FIELDS.index("cl_max")])
+        #: (C_L_alpha, C_Lmax) against Mach: what the load-factor limits need
+        self._lift = Table1D(aircraft.aero.x, aircraft.aero.y[
+            [AERO_FIELDS.index("lift_curve_slope"), AERO_FIELDS.index("cl_max")]])
 
     # -- initial conditions -------------------------------------------------------------
     def initial_state(self, altitude_m, mach, *, flight_path_angle_rad=0.0, heading_rad=0.0,
@@ -172,13 +175,14 @@ class Simulation:
         aero = aerodynamics.trim(ac, q, mach, n, w, sb, self.wing_area_m2, t)
         return atm, mach, q, t, fuel, aero, c_prop | aero.table_clamped
 
-    def _rates(self, x, n, thr, sb, bank_cos_sin, air=None):
+    def _rates(self, x, n, thr, sb, bank_cos_sin, air=None, thrust=None):
         """One RK4 stage: atmosphere -> propulsion -> aerodynamics -> equations of motion.
 
         ``x`` is (V, gamma, psi, h, W); the load factor is held within the available one
-        at this stage's dynamic pressure, min(n_max, C_Lmax q S / W) (and the negative
-        limit), so C_L never exceeds C_Lmax. ``air`` optionally gives the (density, speed
-        of sound, Mach, coefficients, clamped) already evaluated at this point.
+        at this stage (aerodynamics.state_limits: C_L never exceeds C_Lmax, the total normal
+        load factor never n_max). ``air`` optionally gives the (density, speed of sound,
+        Mach, coefficients, clamped) and ``thrust`` the propulsion.thrust result already
+        evaluated at this point.
         """
         ac = self.aircraft
         v, gam, psi, h, w = x
@@ -188,11 +192,14 @@ class Simulation:
             coef, c_aero = ac.aero.fields(mach)
         else:
             rho, sos, mach, coef, c_aero = air
-        t, fuel, c_prop = propulsion.thrust(ac, h, mach, thr, self.design.thrust_scale)
-        q = 0.5 * rho * v * v
-        lift_limit = coef[1] * (q * self.wing_area_m2) / w
-        n = np.minimum(np.maximum(n, np.maximum(ac.load_factor_min, -lift_limit)),
-                       np.minimum(ac.load_factor_max, lift_limit))
+        if thrust is None:
+            t, fuel, c_prop = propulsion.thrust(ac, h, mach, thr, self.design.thrust_scale)
+        else:
+            t, fuel, c_prop = thrust
+        qs = 0.5 * rho * v * v * self.wing_area_m2
+        n_hi, n_lo, _ = aerodynamics.state_limits(ac, coef[1] * qs / w, t, w, coef[0] * qs)
+        n = np.minimum(np.maximum(n, n_lo), n_hi)
+        q = qs / self.wing_area_m2
         aero = aerodynamics.trim_coefficients(coef, c_aero, q, n, w, sb, self.wing_area_m2,
                                               t if ac.drag_on_normal_force else None)
         rates = derivatives(v, gam, psi, w, None, n, t, aero.drag_n, aero.angle_of_attack_rad,
@@ -207,8 +214,10 @@ class Simulation:
         rho0, sos0 = density_and_speed_of_sound(h0)
         mach0 = v0 / sos0
         coef0, c_aero0 = ac.aero.fields(mach0)
-        n_hi, n_lo, lift_lim = aerodynamics.limits_from_lift(
-            ac, coef0[1] * (0.5 * rho0 * v0 * v0) * self.wing_area_m2 / w0)
+        thrust0 = propulsion.thrust(ac, h0, mach0, state.throttle, d.thrust_scale)
+        qs0 = 0.5 * rho0 * v0 * v0 * self.wing_area_m2
+        n_hi, n_lo, lift_lim = aerodynamics.state_limits(ac, coef0[1] * qs0 / w0, thrust0[0], w0,
+                                                         coef0[0] * qs0)
         p_max, _ = ac.roll_rate_max_rad_s.fields(state.load_factor, mach0)
         inp = controls.step_inputs(
             cmd, state.bank_angle_rad, state.load_factor, state.throttle, state.speedbrake,
@@ -224,7 +233,8 @@ class Simulation:
 
         x0 = (v0, state.flight_path_angle_rad, state.heading_rad, h0, w0)
         half = 0.5 * dt
-        k1, c1 = self._rates(x0, *u0[1:], trig[0], air=(rho0, sos0, mach0, coef0, c_aero0))
+        k1, c1 = self._rates(x0, *u0[1:], trig[0], air=(rho0, sos0, mach0, coef0, c_aero0),
+                             thrust=thrust0)
         x = tuple(a + half * k for a, k in zip(x0, _fed_back(k1), strict=True))
         k2, c2 = self._rates(x, *um[1:], trig[1])
         x = tuple(a + half * k for a, k in zip(x0, _fed_back(k2), strict=True))
@@ -240,9 +250,10 @@ class Simulation:
         # The load factor state stays within the available one at the new (q, M).
         rho1, sos1 = density_and_speed_of_sound(h1)
         mach1 = v1 / sos1
-        cl_max1, _ = self._cl_max.fields(mach1)
-        n_hi1, n_lo1, _ = aerodynamics.limits_from_lift(
-            ac, cl_max1[0] * (0.5 * rho1 * v1 * v1) * self.wing_area_m2 / w1)
+        (cla1, cl_max1), _ = self._lift.fields(mach1)
+        t1, _, _ = propulsion.thrust(ac, h1, mach1, inp.throttle, d.thrust_scale)
+        qs1 = 0.5 * rho1 * v1 * v1 * self.wing_area_m2
+        n_hi1, n_lo1, _ = aerodynamics.state_limits(ac, cl_max1 * qs1 / w1, t1, w1, cla1 * qs1)
         n1 = np.minimum(np.maximum(inp.load_factor, n_lo1), n_hi1)
 
         active = (np.asarray(state.flags) & FLAG_ENDED) == 0
@@ -279,7 +290,9 @@ class Simulation:
                       state.load_factor)
         atm, mach, q, t, fuel, aero, _ = self._forces(v, h, w, n, state.throttle,
                                                       state.speedbrake)
-        n_hi, _, _ = aerodynamics.load_factor_limits(ac, q, mach, w, self.wing_area_m2)
+        (cla, clmax), _ = self._lift.fields(mach)
+        qs = q * self.wing_area_m2
+        n_hi, _, _ = aerodynamics.state_limits(ac, clmax * qs / w, t, w, cla * qs)
         a, gam, phi = aero.angle_of_attack_rad, state.flight_path_angle_rad, state.bank_angle_rad
         theta = np.arcsin(np.clip(np.cos(a) * np.sin(gam) + np.sin(a) * np.cos(gam) * np.cos(phi),
                                   -1.0, 1.0))

@@ -42,7 +42,7 @@ _ROWS = [
     ("load_factor", "-", "load", "load factor N_z = L/W"),
     ("normal_load_factor", "-", "load", "normal load factor (L + T sin alpha)/W"),
     ("load_factor_rate_per_s", "1/s", "rate", "rate of N_z"),
-    ("load_factor_available", "-", "load", "min(n_max, C_Lmax q S / W)"),
+    ("load_factor_available", "-", "load", "largest N_z under the lift and n_max limits"),
     ("lift_n", "N", "force", "lift L"),
     ("drag_n", "N", "force", "drag D"),
     ("thrust_n", "N", "force", "installed thrust T"),

@@ -27,9 +27,10 @@ chosen here is how each trajectory is flown, per table, from the thesis's own nu
 * **Kalviste and Dorn runs (Tables 14-19): unlimited roll and g onset.** The thesis says
   the metrics other than Eidetics' "do not account for any variations in the roll, pitch
   (G-onset) and power rates" (Ch. IV), so its combat cycles were flown without control-rate
-  limits: roll 800 deg/s and 100 g/s (the scales' maximum, 10). With them, DT, V/V_c, CCT
-  and EA are within 8 % of Tables 14-19; at the aircraft's own 80 deg/s and 10 g/s the
-  slower roll-in costs up to 7 % in CCT and 22 % in EA (tests/test_metrics_thesis.py).
+  limits: roll 800 deg/s and 100 g/s (the scales' maximum, 10). With them, DT, V/V_c and
+  CCT are within 3 % of Tables 14-19 and EA within 9 %; at the aircraft's own 80 deg/s and
+  10 g/s the slower roll-in costs up to 15 % in DT, 7 % in CCT and 22 % in EA
+  (tests/test_metrics_thesis.py).
 * **Scissors geometry (Fig. 31 is missing).** One roll reversal: Table 27's times grow by
   1.8 s when the roll rate halves (12.2 vs 10.4 s), which is one 150-deg reversal (bank
   +75 -> -75 deg at 3.9 g) at 80 vs 40 deg/s. The turn legs (76 deg of heading each)

@@ -12,9 +12,7 @@ from typing import NamedTuple
 
 import numpy as np
 
-from agility_sim import aerodynamics
 from agility_sim.aircraft import Aircraft
-from agility_sim.atmosphere import atmosphere
 from agility_sim.maneuvers.laws import Context
 from agility_sim.maneuvers.library import Maneuver
 from agility_sim.sim import Outputs, Simulation, end_reason
@@ -165,12 +163,9 @@ def setup(maneuver: Maneuver, aircraft: Aircraft, dt_s: float = 0.01, mach=None,
     state = sim.initial_state(h, m, throttle=maneuver.initial.throttle, weight_n=w)
     ini = maneuver.initial
     n = np.full(np.shape(state.time_s), ini.load_factor)
-    # The initial load factor is within the available one, min(n_max, C_Lmax q S / W),
-    # like every later one (inf = the maximum available).
-    atm = atmosphere(state.altitude_m)
-    q = 0.5 * atm.density_kgpm3 * state.true_airspeed_mps**2
-    n_hi, _, _ = aerodynamics.load_factor_limits(aircraft, q, m, state.weight_n,
-                                                  sim.wing_area_m2)
+    # The initial load factor is within the available one (lift limit and n_max on the
+    # normal load factor, at the initial power), like every later one (inf = the maximum).
+    n_hi = sim.outputs(state).load_factor_available
     n = np.minimum(n, n_hi)
     state = state._replace(load_factor=n,
                            flight_path_angle_rad=np.full_like(n, ini.flight_path_angle_rad))
