@@ -51,12 +51,15 @@ def _kalviste(dt_fts, vvc, cct, ea_fts, alat, table, dorn):
             Ref("a_lat_per_m2_s2", alat * PER_FT2S2, "1/(m^2*s^2)", dorn))
 
 
-def _traj(dist_key, dist_ft, second_key, second, t_s, h_ft, e_ratio, table):
+def _traj(dist_key, dist_ft, second_key, second, t_s, h_ft, e_ratio, table, mid=False):
+    """Trajectory-output references; ``mid``: time, altitude and energy at the loop's top."""
     units = "rad" if second_key == "flight_path_angle_rad" else "-"
     second_si = second * DEG_RAD if units == "rad" else second
+    t_key, h_key, e_key = (("time_mid_s", "altitude_mid_m", "energy_ratio_mid") if mid
+                           else ("time_s", "altitude_m", "energy_ratio"))
     return (Ref(dist_key, dist_ft * FT_M, "m", table), Ref(second_key, second_si, units, table),
-            Ref("time_s", t_s, "s", table), Ref("altitude_m", h_ft * FT_M, "m", table),
-            Ref("energy_ratio", e_ratio, "-", table))
+            Ref(t_key, t_s, "s", table), Ref(h_key, h_ft * FT_M, "m", table),
+            Ref(e_key, e_ratio, "-", table))
 
 
 #: The standard card. Thesis values: METRICS.md §9 (Tables 14-19), Tables 26-30 and 32,
@@ -79,7 +82,8 @@ CARD: tuple[Entry, ...] = (
     Entry("vertical_loop", 0.8, {},
           (Ref("pitch_agility_proxy_s", 1.017, "s", "Table 29"),
            Ref("pitch_agility_proxy_5s_s", 1.136, "s", "Table 29"),
-           *_traj("downrange_m", 1869.4, "mach", 0.4305, 8.5, 13071, 0.7313, "Table 26"))),
+           *_traj("downrange_m", 1869.4, "mach", 0.4305, 8.5, 13071, 0.7313, "Table 26",
+                  mid=True))),
     Entry("scissors", 0.4, dict(SCISSORS_GEOMETRY),
           _traj("radial_distance_m", 3610, "mach", 0.3374, 10.4, 10224, 0.9525, "Table 27")),
     Entry("max_accel", 0.2728, {},
