@@ -88,30 +88,46 @@ def test_roll_rate_command_and_scale(f99a):
 
 
 def test_g_onset_limit(f99a):
-    """1 g -> 9 g at 10 g/s takes 0.8 s; back to -2 g takes 1.1 s."""
+    """The 10 g/s limit is on the normal load factor (L + T sin(alpha))/W, the g the pilot
+    feels: N_z = L/W moves at 10 / (1 + T cos(alpha) / (C_L_alpha q S)) g/s, i.e. the
+    normal load factor at 10 g/s to within the step's linearisation."""
     sim = Simulation(f99a)
     state = sim.initial_state(ALT_M, 0.8)
     up = _fly(sim, state, make_commands(normal_value=9.0), 100)
     n = _series(up, "load_factor")
-    assert np.max(np.abs(np.diff(n))) <= 10.0 * DT * (1 + 1e-12)
-    np.testing.assert_allclose(n[:81], 1.0 + 10.0 * DT * np.arange(81), rtol=1e-12)
-    np.testing.assert_allclose(n[80:], 9.0, rtol=1e-12)  # reached at 0.8 s (to rounding)
-    assert np.all(n[81:] == 9.0)
+    outs = [sim.outputs(s) for s in up]
+    # independent: C_L_alpha q S = L / alpha, from the outputs at each step's start
+    lift = np.array([float(o.lift_n) for o in outs])
+    alpha = np.array([float(o.angle_of_attack_rad) for o in outs])
+    thrust = np.array([float(o.thrust_n) for o in outs])
+    per_nz = 1.0 + thrust * np.cos(alpha) * alpha / lift
+    onset = np.diff(n) < 9.0 - n[:-1] - 1e-9  # steps that did not reach the command
+    assert onset[:70].all()
+    np.testing.assert_allclose(np.diff(n)[onset], 10.0 * DT / per_nz[:-1][onset], rtol=1e-9)
+    n_normal = np.array([float(o.normal_load_factor) for o in outs])
+    np.testing.assert_allclose(np.diff(n_normal)[onset], 10.0 * DT, rtol=5e-3)
+    assert n[-1] == 9.0 and np.all(n <= 9.0)
     assert int(up[40].flags) & FLAG_G_ONSET_LIMITED
     assert not int(up[-1].flags) & FLAG_G_ONSET_LIMITED
-    down = _fly(sim, up[-1], make_commands(normal_value=-2.0), 120)
+    down = _fly(sim, up[-1], make_commands(normal_value=-2.0), 150)
     n = _series(down, "load_factor")
     assert np.max(np.abs(np.diff(n))) <= 10.0 * DT * (1 + 1e-12)
+    n_normal = np.array([float(sim.outputs(s).normal_load_factor) for s in down])
+    assert np.max(np.abs(np.diff(n_normal))) <= 10.0 * DT * (1 + 5e-3)
     k = int(np.argmax(n <= -2.0 + 1e-12))
-    assert k == 110 and n[k] == pytest.approx(-2.0, rel=1e-12)
-    # a g-onset command at 5 g/s, and one at 20 g/s limited to 10 g/s
-    ramp = _fly(sim, state, make_commands(normal_mode=NORMAL_G_ONSET, normal_value=5.0), 50)
-    assert float(ramp[-1].load_factor) == pytest.approx(1.0 + 5.0 * 0.5, rel=1e-12)
-    ramp = _fly(sim, state, make_commands(normal_mode=NORMAL_G_ONSET, normal_value=20.0), 50)
-    assert float(ramp[-1].load_factor) == pytest.approx(1.0 + 10.0 * 0.5, rel=1e-12)
+    assert 110 < k < 125 and n[k] == pytest.approx(-2.0, rel=1e-12)
+    # a g-onset command at 5 g/s, and one at 20 g/s limited to 10 g/s (normal load factor)
+    def normal_after(s, cmd, steps):
+        return float(s.outputs(_fly(s, state, cmd, steps)[-1]).normal_load_factor)
+
+    n0 = float(sim.outputs(state).normal_load_factor)
+    cmd5 = make_commands(normal_mode=NORMAL_G_ONSET, normal_value=5.0)
+    assert normal_after(sim, cmd5, 50) - n0 == pytest.approx(5.0 * 0.5, rel=5e-3)
+    cmd20 = make_commands(normal_mode=NORMAL_G_ONSET, normal_value=20.0)
+    assert normal_after(sim, cmd20, 50) - n0 == pytest.approx(10.0 * 0.5, rel=5e-3)
     slow = Simulation(f99a, Design(g_onset_scale=0.5))
-    n = _series(_fly(slow, state, make_commands(normal_value=9.0), 100), "load_factor")
-    assert n[80] == pytest.approx(1.0 + 5.0 * 0.8, rel=1e-12)
+    assert normal_after(slow, make_commands(normal_value=9.0), 80) - n0 == pytest.approx(
+        5.0 * 0.8, rel=5e-3)
 
 
 def test_load_factor_limits_structural_and_lift(f99a):

@@ -1,7 +1,8 @@
 """The executive: one fixed-step RK4 step function for one aircraft or a numpy batch.
 
 Order within a step (the models are called in this fixed order):
-  1. pilot inputs (controls) advance under their limits, evaluated at the step start;
+  1. pilot inputs (controls) advance under their limits, evaluated at the step start (the
+     g-onset command and limit are rates of the normal load factor, converted to N_z);
   2. RK4 integrates the point mass; in each stage, with the inputs interpolated linearly
      across the step: atmosphere -> propulsion -> aerodynamics (trim alpha, which needs
      T sin(alpha), hence thrust first) -> equations of motion. In every stage the load
@@ -36,6 +37,7 @@ from agility_sim.state import (
     FLAG_LOW_SPEED,
     FLAG_MACH_LIMIT,
     FLAG_TABLE_CLAMPED,
+    NORMAL_G_ONSET,
     POWER_LEVEL,
     Commands,
     Design,
@@ -219,9 +221,15 @@ class Simulation:
         n_hi, n_lo, lift_lim = aerodynamics.state_limits(ac, coef0[1] * qs0 / w0, thrust0[0], w0,
                                                          coef0[0] * qs0)
         p_max, _ = ac.roll_rate_max_rad_s.fields(state.load_factor, mach0)
+        # g onset (commanded and limit) is a rate of the normal load factor, what the pilot
+        # feels: per unit N_z it moves by 1 + T cos(alpha) / (C_L_alpha q S)
+        per_nz = 1.0 + thrust0[0] * np.cos(state.load_factor * w0 / (coef0[0] * qs0)) / (
+            coef0[0] * qs0)
+        cmd = cmd._replace(normal_value=np.where(cmd.normal_mode == NORMAL_G_ONSET,
+                                                 cmd.normal_value / per_nz, cmd.normal_value))
         inp = controls.step_inputs(
             cmd, state.bank_angle_rad, state.load_factor, state.throttle, state.speedbrake,
-            p_max[0] * d.roll_rate_scale, ac.g_onset_max_per_s * d.g_onset_scale,
+            p_max[0] * d.roll_rate_scale, ac.g_onset_max_per_s * d.g_onset_scale / per_nz,
             ac.spool_time_s * d.spool_time_scale, ac.speedbrake_time_s, n_hi, n_lo, lift_lim, dt,
         )
         # The inputs move linearly across the step: at its start, middle (RK4 stages 2 and
