@@ -57,12 +57,13 @@ KNOWN_DIFFERENCES = (
      "2.3 %, because the F-99A's polar is on the normal-force coefficient: the thesis's "
      "max-g turns lose energy at M 0.4 although Table 21's point bleed rate is +1.19 kt/s."),
     ("Trajectory 3 control-rate studies (Table 28)",
-     "Table 25 (instant unload and power) reproduces to 1.4 %, so the aircraft's acceleration "
-     "is right; Table 28's baselines are 0.4-0.7 s longer than our -2 g/s unload to 0 g "
-     "(4.4 s for 4.8, 5.5 s for 6.2) and the g-onset one dives less (-14.5 vs -11.4 deg). "
-     "The unload target is not stated: unloading to 0.1 g instead of 0 g brings every output "
-     "of both studies within 12 %, so the difference is in how the thesis flew the unload, "
-     "which we do not tune."),
+     "Table 25 (instant unload and power) reproduces to 1.3 %, so the aircraft's acceleration "
+     "is right. Table 28's baselines take longer than our -2 g/s unload to 0 g (4.5 s for "
+     "4.8, 5.5 s for 6.2) and the g-onset one dives less (-13.1 vs -11.4 deg): the thesis's "
+     "unload behaves like our -1.5 g/s. An unload target of 0.1 g would bring both Table 28 "
+     "baselines within 10 % but moves Table 25's flight-path angle 11.5 % off, so the "
+     "target stays 0 g; the difference is in how the thesis flew the unload, which we do "
+     "not tune."),
     ("Herbst axial agility (Tables 7, 9)",
      "Turn and pitch agility reproduce to 0.5 % (they follow psi'' = -psi' V'/V); axial "
      "agility depends on the rate of change of thrust minus drag along the path (thrust "
