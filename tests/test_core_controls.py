@@ -136,7 +136,7 @@ def test_load_factor_limits_structural_and_lift(f99a):
     # n_max and n_min hold the *normal* load factor (L + T sin(alpha))/W
     states = _fly(sim, fast, make_commands(normal_value=20.0), 120)
     n_normal = np.array([float(sim.outputs(s).normal_load_factor) for s in states])
-    assert np.max(n_normal) == pytest.approx(10.0, abs=1e-9)
+    assert np.max(n_normal) == pytest.approx(10.0, abs=1e-5)
     assert np.max(_series(states, "load_factor")) < 9.8  # thrust supplies the rest
     assert int(sim.step(fast._replace(load_factor=np.asarray(10.0)),
                         make_commands(normal_value=20.0)).flags) & FLAG_G_LIMITED
@@ -182,7 +182,7 @@ def test_load_factor_never_exceeds_available(f99a, name):
         normal_at = avail + h["thrust_n"] * np.sin(avail * h["weight_n"] / cla_qs) / h[
             "weight_n"]
         at_lift = np.isclose(avail, lift_limit, rtol=1e-12)
-        at_struct = np.isclose(normal_at, f99a.load_factor_max, rtol=1e-9)
+        at_struct = np.isclose(normal_at, f99a.load_factor_max, rtol=1e-5)  # see lift_for_normal
         assert np.all(at_lift | at_struct) and np.all(avail <= lift_limit * (1 + 1e-12))
         assert np.all(normal_at <= f99a.load_factor_max * (1 + 1e-9))
         available = avail

@@ -87,7 +87,7 @@ def _trapezoid_check(h, n_max, rel=2e-4, abs_=5e-3):
     # Where a limit starts or stops binding inside a step (the lift limit taking over from
     # n_max, say) P_s kinks within the step, and the trapezoid is only first-order there.
     n, avail = h["load_factor"], h["load_factor_available"]
-    at_n_max = np.isclose(h["normal_load_factor"], n_max, rtol=1e-9, atol=0)
+    at_n_max = np.isclose(h["normal_load_factor"], n_max, rtol=1e-5, atol=0)
     regime = np.where(np.isclose(n, avail, rtol=1e-12, atol=0),
                       np.where(at_n_max, 1, 2), 0)  # free, at n_max, at the lift limit
     smooth = regime[1:] == regime[:-1]

@@ -50,28 +50,35 @@ def limits_from_lift(ac: Aircraft, lift_load_factor):
 
 def lift_for_normal(normal_load_factor, thrust_over_weight, alpha_per_load_factor):
     """The N_z = L/W whose total normal load factor N_z + (T/W) sin(b N_z) is the given
-    one, b = W / (C_L_alpha q S) the angle of attack per unit N_z (small-angle start, then
-    two Newton steps: converged to ~1e-10 for alpha up to 40 deg)."""
+    one, b = W / (C_L_alpha q S) the angle of attack per unit N_z.
+
+    A small-angle start and one Newton step. Both approach the root from inside the limit
+    (|sin x| < |x|, and the function is concave for positive N_z, convex for negative), so
+    the result never lets the normal load factor pass the limit; it is short of it by
+    about (T/W) alpha^5 / 36 (~2e-6 g at alpha = 20 deg, T/W = 1.5).
+    """
     tw, b = thrust_over_weight, alpha_per_load_factor
     n = normal_load_factor / (1.0 + tw * b)
-    for _ in range(2):
-        n = n - (n + tw * np.sin(b * n) - normal_load_factor) / (1.0 + tw * b * np.cos(b * n))
-    return n
+    bn = b * n
+    return n - (n + tw * np.sin(bn) - normal_load_factor) / (1.0 + tw * b * np.cos(bn))
 
 
-def state_limits(ac: Aircraft, lift_load_factor, thrust_n, weight_n, cla_qs_n):
+def state_limits(ac: Aircraft, lift_load_factor, thrust_n, weight_n, cla_qs_n,
+                 need_min: bool = True):
     """The simulator's available (max, min) N_z = L/W and whether the max is lift-limited.
 
     The lift limit is on L: |N_z| <= C_Lmax q S / W (``lift_load_factor``). The structural
     limits n_max and n_min are on the total normal load factor (L + T sin(alpha))/W, what
     the airframe and the pilot feel: N_z <= the L/W at which it reaches n_max
-    (:func:`lift_for_normal`; ``cla_qs_n`` = C_L_alpha q S [N/rad]).
+    (:func:`lift_for_normal`; ``cla_qs_n`` = C_L_alpha q S [N/rad]). ``need_min=False``
+    skips the negative structural limit (n_min is then just -C_Lmax q S / W).
     """
     tw, b = thrust_n / weight_n, weight_n / cla_qs_n
     struct_hi = lift_for_normal(ac.load_factor_max, tw, b)
-    struct_lo = lift_for_normal(ac.load_factor_min, tw, b)
     n_max = np.minimum(struct_hi, lift_load_factor)
-    n_min = np.maximum(struct_lo, -lift_load_factor)
+    n_min = -lift_load_factor
+    if need_min:
+        n_min = np.maximum(lift_for_normal(ac.load_factor_min, tw, b), n_min)
     return n_max, n_min, lift_load_factor < struct_hi
 
 

@@ -199,7 +199,9 @@ class Simulation:
         else:
             t, fuel, c_prop = thrust
         qs = 0.5 * rho * v * v * self.wing_area_m2
-        n_hi, n_lo, _ = aerodynamics.state_limits(ac, coef[1] * qs / w, t, w, coef[0] * qs)
+        # (the negative structural limit only matters where N_z is negative)
+        n_hi, n_lo, _ = aerodynamics.state_limits(ac, coef[1] * qs / w, t, w, coef[0] * qs,
+                                                  need_min=bool(np.any(n < 0.0)))
         n = np.minimum(np.maximum(n, n_lo), n_hi)
         q = qs / self.wing_area_m2
         aero = aerodynamics.trim_coefficients(coef, c_aero, q, n, w, sb, self.wing_area_m2,
@@ -300,7 +302,8 @@ class Simulation:
                                                       state.speedbrake)
         (cla, clmax), _ = self._lift.fields(mach)
         qs = q * self.wing_area_m2
-        n_hi, _, _ = aerodynamics.state_limits(ac, clmax * qs / w, t, w, cla * qs)
+        n_hi, _, _ = aerodynamics.state_limits(ac, clmax * qs / w, t, w, cla * qs,
+                                               need_min=False)
         a, gam, phi = aero.angle_of_attack_rad, state.flight_path_angle_rad, state.bank_angle_rad
         theta = np.arcsin(np.clip(np.cos(a) * np.sin(gam) + np.sin(a) * np.cos(gam) * np.cos(phi),
                                   -1.0, 1.0))
