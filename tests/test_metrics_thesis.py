@@ -75,10 +75,12 @@ def test_herbst_axial_table_8(f99a):
 
 
 @pytest.mark.xfail(strict=True, reason=(
-    "V'' = (g/W) d(T cos a - D)/dV at constant N_z x V' carries the Mach slopes of the "
-    "thrust and drag curves (the thesis's missing Figs. 13-17); the F-99A's piecewise-linear "
-    "tables pin only their values at M 0.2728/0.4/0.8 (Tables 20-22). Reaching Tables 7 and "
-    "9 needs dK/dM ~ 0.64 at M 0.2728 and ~ 0.08 at M 0.8 (the tables give 0.23 and 0.18)."))
+    "V'' = (g/W) d(T cos a - D)/dV at constant n x V' carries the Mach slopes of the thrust "
+    "and drag curves (the thesis's missing Figs. 13-17); the F-99A's tables pin only their "
+    "values at M 0.2728/0.4/0.8 (Tables 20-22): +36 % at M 0.2728, -17 % at M 0.8. Table "
+    "7's own T/W sweep over Table 20's bleed rates implies (g/W) d(T cos a)/dV ~ -0.045/s "
+    "at M 0.2728, a thrust falling ~30,000 lbf per Mach, which the thrust levels of Tables "
+    "20-22 (rising from M 0.2728 to 0.4) do not allow for a plausible curve."))
 @pytest.mark.parametrize("mach", (0.2728, 0.8))
 def test_herbst_axial_tables_7_and_9(f99a, mach):
     assert herbst_point(f99a, H, mach).axial_mps3 / FT == pytest.approx(HERBST[mach][0],
