@@ -48,19 +48,23 @@ def limits_from_lift(ac: Aircraft, lift_load_factor):
     return n_max, n_min, lift_load_factor < ac.load_factor_max
 
 
-def lift_for_normal(normal_load_factor, thrust_over_weight, alpha_per_load_factor):
+def lift_for_normal(normal_load_factor, thrust_over_weight, alpha_per_load_factor,
+                    newton_steps: int = 1):
     """The N_z = L/W whose total normal load factor N_z + (T/W) sin(b N_z) is the given
     one, b = W / (C_L_alpha q S) the angle of attack per unit N_z.
 
-    A small-angle start and one Newton step. Both approach the root from inside the limit
-    (|sin x| < |x|, and the function is concave for positive N_z, convex for negative), so
-    the result never lets the normal load factor pass the limit; it is short of it by
-    about (T/W) alpha^5 / 36 (~2e-6 g at alpha = 20 deg, T/W = 1.5).
+    A small-angle start and ``newton_steps`` Newton steps. Every iterate approaches the root
+    from inside (|sin x| < |x|, and the function is concave for positive N_z, convex for
+    negative), so as a limit the result never lets the normal load factor pass it; after
+    one step it is short by about (T/W) alpha^5 / 36 (~2e-6 g at alpha = 20 deg,
+    T/W = 1.5), after four converged to rounding.
     """
     tw, b = thrust_over_weight, alpha_per_load_factor
     n = normal_load_factor / (1.0 + tw * b)
-    bn = b * n
-    return n - (n + tw * np.sin(bn) - normal_load_factor) / (1.0 + tw * b * np.cos(bn))
+    for _ in range(newton_steps):
+        bn = b * n
+        n = n - (n + tw * np.sin(bn) - normal_load_factor) / (1.0 + tw * b * np.cos(bn))
+    return n
 
 
 def state_limits(ac: Aircraft, lift_load_factor, thrust_n, weight_n, cla_qs_n,
@@ -117,16 +121,12 @@ def trim(ac: Aircraft, dynamic_pressure_pa, mach, load_factor, weight_n, speedbr
 
 def trim_normal(ac: Aircraft, dynamic_pressure_pa, mach, normal_load_factor, weight_n,
                 speedbrake, wing_area_m2, thrust_n) -> AeroState:
-    """:func:`trim` at a total normal load factor (L + T sin(alpha))/W: Newton on alpha
-    for C_L_alpha alpha q S + T sin(alpha) = N W (converged to machine precision)."""
+    """:func:`trim` at a total normal load factor (L + T sin(alpha))/W: the N_z for it by
+    :func:`lift_for_normal`, converged."""
     coefficients, clamped = ac.aero.fields(mach)
     cla_qs = coefficients[0] * dynamic_pressure_pa * wing_area_m2
-    target = normal_load_factor * weight_n
-    alpha = target / (cla_qs + thrust_n)
-    for _ in range(_NEWTON_STEPS):
-        alpha = alpha - (cla_qs * alpha + thrust_n * np.sin(alpha) - target) / (
-            cla_qs + thrust_n * np.cos(alpha))
-    lift_factor = cla_qs * alpha / weight_n
+    lift_factor = lift_for_normal(normal_load_factor, thrust_n / weight_n, weight_n / cla_qs,
+                                  _NEWTON_STEPS)
     return trim_coefficients(coefficients, clamped, dynamic_pressure_pa, lift_factor, weight_n,
                              speedbrake, wing_area_m2,
                              thrust_n if ac.drag_on_normal_force else None)
