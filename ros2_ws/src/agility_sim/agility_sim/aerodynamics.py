@@ -96,10 +96,10 @@ def load_factor_limits(ac: Aircraft, dynamic_pressure_pa, mach, weight_n, wing_a
 
 def trim_coefficients(coefficients, clamped, dynamic_pressure_pa, load_factor, weight_n,
                       speedbrake, wing_area_m2, thrust_n=None) -> AeroState:
-    """:func:`trim` with the AERO_FIELDS coefficients at the Mach already looked up.
-
-    ``thrust_n`` given means the polar is on the normal-force coefficient C_N.
-    """
+    """Lift L = N_z W, alpha from the linear lift curve, drag from the parabolic polar, with
+    the AERO_FIELDS coefficients at the Mach already looked up. ``thrust_n`` given means the
+    polar is on the normal-force coefficient C_N (pass it when the aircraft's basis is
+    normal_force)."""
     cla, _, cd0, k, cdsb = coefficients
     qs = dynamic_pressure_pa * wing_area_m2
     cl = load_factor * weight_n / qs
@@ -109,20 +109,10 @@ def trim_coefficients(coefficients, clamped, dynamic_pressure_pa, load_factor, w
     return AeroState(alpha, cl, cd, qs * cl, qs * cd, clamped)
 
 
-def trim(ac: Aircraft, dynamic_pressure_pa, mach, load_factor, weight_n, speedbrake,
-         wing_area_m2, thrust_n=0.0) -> AeroState:
-    """Lift L = N_z W, alpha from the linear lift curve, drag from the parabolic polar
-    (on C_N with the thrust ``thrust_n`` when the aircraft's basis is normal_force)."""
-    coefficients, clamped = ac.aero.fields(mach)
-    return trim_coefficients(coefficients, clamped, dynamic_pressure_pa, load_factor, weight_n,
-                             speedbrake, wing_area_m2,
-                             thrust_n if ac.drag_on_normal_force else None)
-
-
 def trim_normal(ac: Aircraft, dynamic_pressure_pa, mach, normal_load_factor, weight_n,
                 speedbrake, wing_area_m2, thrust_n) -> AeroState:
-    """:func:`trim` at a total normal load factor (L + T sin(alpha))/W: the N_z for it by
-    :func:`lift_for_normal`, converged."""
+    """:func:`trim_coefficients` at a total normal load factor (L + T sin(alpha))/W: the N_z
+    for it by :func:`lift_for_normal`, converged; the aircraft's polar basis applied."""
     coefficients, clamped = ac.aero.fields(mach)
     cla_qs = coefficients[0] * dynamic_pressure_pa * wing_area_m2
     lift_factor = lift_for_normal(normal_load_factor, thrust_n / weight_n, weight_n / cla_qs,

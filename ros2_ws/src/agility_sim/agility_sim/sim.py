@@ -174,8 +174,10 @@ class Simulation:
         mach = v / atm.speed_of_sound_mps
         q = 0.5 * atm.density_kgpm3 * v**2
         t, fuel, c_prop = propulsion.thrust(ac, h, mach, thr, self.design.thrust_scale)
-        aero = aerodynamics.trim(ac, q, mach, n, w, sb, self.wing_area_m2, t)
-        return atm, mach, q, t, fuel, aero, c_prop | aero.table_clamped
+        coef, c_aero = ac.aero.fields(mach)
+        aero = aerodynamics.trim_coefficients(coef, c_aero, q, n, w, sb, self.wing_area_m2,
+                                              t if ac.drag_on_normal_force else None)
+        return atm, mach, q, t, fuel, coef, aero, c_prop | c_aero
 
     def _rates(self, x, n, thr, sb, bank_cos_sin, air=None, thrust=None):
         """One RK4 stage: atmosphere -> propulsion -> aerodynamics -> equations of motion.
@@ -298,11 +300,10 @@ class Simulation:
         ac = self.aircraft
         v, h, w, n = (state.true_airspeed_mps, state.altitude_m, state.weight_n,
                       state.load_factor)
-        atm, mach, q, t, fuel, aero, _ = self._forces(v, h, w, n, state.throttle,
-                                                      state.speedbrake)
-        (cla, clmax), _ = self._lift.fields(mach)
+        atm, mach, q, t, fuel, coef, aero, _ = self._forces(v, h, w, n, state.throttle,
+                                                            state.speedbrake)
         qs = q * self.wing_area_m2
-        n_hi, _, _ = aerodynamics.state_limits(ac, clmax * qs / w, t, w, cla * qs,
+        n_hi, _, _ = aerodynamics.state_limits(ac, coef[1] * qs / w, t, w, coef[0] * qs,
                                                need_min=False)
         a, gam, phi = aero.angle_of_attack_rad, state.flight_path_angle_rad, state.bank_angle_rad
         theta = np.arcsin(np.clip(np.cos(a) * np.sin(gam) + np.sin(a) * np.cos(gam) * np.cos(phi),
