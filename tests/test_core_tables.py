@@ -118,3 +118,20 @@ def test_single_quantity_tables_scalar_and_array():
     z, _ = flat(np.array([[0.5], [1.0]]), np.array([0.25, 0.75]))
     assert z.shape == (2, 2)
     np.testing.assert_allclose(z, [[1.25, 1.75], [2.25, 2.75]], rtol=1e-15)
+
+
+@pytest.mark.parametrize("nodes", [2, 12, 40])
+def test_cell_search_same_for_any_batch_size(nodes):
+    """Large batches on short axes search by comparisons, the rest by binary search: the
+    cells, fractions and values are identical either way, nodes and clamped points too."""
+    x = _axis(nodes, -1.0, 4.0)
+    y = RNG.normal(size=(3, x.size))
+    pts = RNG.uniform(x[0] - 0.5, x[-1] + 0.5, 5000)
+    pts[:nodes] = x
+    table = Table1D(x, y)
+    whole, c_whole = table(pts)  # one batch beyond the binary-search size
+    parts = [table(chunk) for chunk in np.array_split(pts, 50)]  # batches of 100
+    np.testing.assert_array_equal(whole, np.concatenate([p[0] for p in parts], axis=1))
+    np.testing.assert_array_equal(c_whole, np.concatenate([p[1] for p in parts]))
+    one = np.array([[table(float(p))[0][k] for p in pts[:200]] for k in range(3)])
+    np.testing.assert_array_equal(whole[:, :200], one)

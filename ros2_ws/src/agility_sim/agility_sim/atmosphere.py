@@ -93,6 +93,12 @@ def density_and_speed_of_sound(altitude_m):
     return _value("rho", i, f), _value("a", i, f)
 
 
+def static_pressure_pa(altitude_m):
+    """Static pressure [Pa] at ``altitude_m``, clamped like :func:`atmosphere`."""
+    i, f = _cells(np.asarray(altitude_m, dtype=float))
+    return _value("p", i, f)
+
+
 def calibrated_airspeed(mach, pressure_pa):
     """Calibrated airspeed [m/s] from Mach and static pressure [Pa], sub- and supersonic.
 
@@ -103,10 +109,11 @@ def calibrated_airspeed(mach, pressure_pa):
     """
     m = np.asarray(mach, dtype=float)
     p = np.asarray(pressure_pa, dtype=float)
-    sub = p * ((1.0 + 0.2 * m**2) ** 3.5 - 1.0)
-    ms = np.maximum(m, 1.0)
-    sup = p * (_RAYLEIGH * ms**7 / (7.0 * ms**2 - 1.0) ** 2.5 - 1.0)
-    qc = np.where(m < 1.0, sub, sup)
+    qc = p * ((1.0 + 0.2 * m**2) ** 3.5 - 1.0)
+    if not np.all(m < 1.0):  # some supersonic (or NaN): the Rayleigh pitot relation there
+        ms = np.maximum(m, 1.0)
+        sup = p * (_RAYLEIGH * ms**7 / (7.0 * ms**2 - 1.0) ** 2.5 - 1.0)
+        qc = np.where(m < 1.0, qc, sup)
     r = qc / SEA_LEVEL_PRESSURE_PA + 1.0
     x = np.sqrt(5.0 * (r ** (2.0 / 7.0) - 1.0))  # CAS / a0 where CAS <= a0
     beyond = r > 1.2**3.5  # CAS > a0: invert the Rayleigh relation (Newton, monotone)

@@ -25,8 +25,13 @@ from typing import NamedTuple
 import numpy as np
 
 from agility_sim import aerodynamics, controls, propulsion
-from agility_sim.aircraft import AERO_FIELDS, Aircraft
-from agility_sim.atmosphere import atmosphere, calibrated_airspeed, density_and_speed_of_sound
+from agility_sim.aircraft import Aircraft
+from agility_sim.atmosphere import (
+    atmosphere,
+    calibrated_airspeed,
+    density_and_speed_of_sound,
+    static_pressure_pa,
+)
 from agility_sim.eom import derivatives
 from agility_sim.errors import InputRangeError
 from agility_sim.state import (
@@ -44,7 +49,6 @@ from agility_sim.state import (
     SimState,
     make_commands,
 )
-from agility_sim.tables import Table1D
 from agility_sim.units import G0_MPS2
 
 DT_DEFAULT_S = 0.01
@@ -102,9 +106,7 @@ class Simulation:
         self.dt_s = float(dt_s)
         d = self.design
         self.wing_area_m2 = aircraft.wing_area_m2 * np.asarray(d.wing_area_scale, dtype=float)
-        #: (C_L_alpha, C_Lmax) against Mach: what the load-factor limits need
-        self._lift = Table1D(aircraft.aero.x, aircraft.aero.y[
-            [AERO_FIELDS.index("lift_curve_slope"), AERO_FIELDS.index("cl_max")]])
+        self._air_memo: tuple | None = None  #: (h, V, power level, _air result) of the last
 
     # -- initial conditions -------------------------------------------------------------
     def initial_state(self, altitude_m, mach, *, flight_path_angle_rad=0.0, heading_rad=0.0,
@@ -167,17 +169,25 @@ class Simulation:
         return s
 
     # -- models ---------------------------------------------------------------------
-    def _forces(self, v, h, w, n, thr, sb):
-        """Atmosphere -> propulsion -> aerodynamics at one evaluation point."""
+    def _air(self, h, v, throttle):
+        """(density, speed of sound, Mach, (aero coefficients, clamped), propulsion.thrust)
+        at altitude h, true airspeed V and power level: the lookups every evaluation at a
+        state starts with.
+
+        The last result is remembered by the identity of its three arrays (states are
+        never modified in place), so a step's end, the outputs of the state it makes and
+        the next step's start share one set of lookups.
+        """
+        memo = self._air_memo
+        if memo is not None and memo[0] is h and memo[1] is v and memo[2] is throttle:
+            return memo[3]
         ac = self.aircraft
-        atm = atmosphere(h)
-        mach = v / atm.speed_of_sound_mps
-        q = 0.5 * atm.density_kgpm3 * v**2
-        t, fuel, c_prop = propulsion.thrust(ac, h, mach, thr, self.design.thrust_scale)
-        coef, c_aero = ac.aero.fields(mach)
-        aero = aerodynamics.trim_coefficients(coef, c_aero, q, n, w, sb, self.wing_area_m2,
-                                              t if ac.drag_on_normal_force else None)
-        return atm, mach, q, t, fuel, coef, aero, c_prop | c_aero
+        rho, sos = density_and_speed_of_sound(h)
+        mach = v / sos
+        air = (rho, sos, mach, ac.aero.fields(mach),
+               propulsion.thrust(ac, h, mach, throttle, self.design.thrust_scale))
+        self._air_memo = (h, v, throttle, air)
+        return air
 
     def _rates(self, x, n, thr, sb, bank_cos_sin, air=None, thrust=None):
         """One RK4 stage: atmosphere -> propulsion -> aerodynamics -> equations of motion.
@@ -217,10 +227,7 @@ class Simulation:
         ac, d, dt = self.aircraft, self.design, self.dt_s
         cmd, rejected = controls.sanitize(cmd, lambda: self.hold_commands(state))
         v0, h0, w0 = state.true_airspeed_mps, state.altitude_m, state.weight_n
-        rho0, sos0 = density_and_speed_of_sound(h0)
-        mach0 = v0 / sos0
-        coef0, c_aero0 = ac.aero.fields(mach0)
-        thrust0 = propulsion.thrust(ac, h0, mach0, state.throttle, d.thrust_scale)
+        rho0, sos0, mach0, (coef0, c_aero0), thrust0 = self._air(h0, v0, state.throttle)
         qs0 = 0.5 * rho0 * v0 * v0 * self.wing_area_m2
         n_hi, n_lo, lift_lim = aerodynamics.state_limits(ac, coef0[1] * qs0 / w0, thrust0[0], w0,
                                                          coef0[0] * qs0)
@@ -260,12 +267,10 @@ class Simulation:
         v1, h1, w1 = x1[0], x1[5], x1[6]
 
         # The load factor state stays within the available one at the new (q, M).
-        rho1, sos1 = density_and_speed_of_sound(h1)
-        mach1 = v1 / sos1
-        (cla1, cl_max1), _ = self._lift.fields(mach1)
-        t1, _, _ = propulsion.thrust(ac, h1, mach1, inp.throttle, d.thrust_scale)
+        rho1, _, mach1, (coef1, _), (t1, _, _) = self._air(h1, v1, inp.throttle)
         qs1 = 0.5 * rho1 * v1 * v1 * self.wing_area_m2
-        n_hi1, n_lo1, _ = aerodynamics.state_limits(ac, cl_max1 * qs1 / w1, t1, w1, cla1 * qs1)
+        n_hi1, n_lo1, _ = aerodynamics.state_limits(ac, coef1[1] * qs1 / w1, t1, w1,
+                                                    coef1[0] * qs1)
         n1 = np.minimum(np.maximum(inp.load_factor, n_lo1), n_hi1)
 
         active = (np.asarray(state.flags) & FLAG_ENDED) == 0
@@ -300,8 +305,11 @@ class Simulation:
         ac = self.aircraft
         v, h, w, n = (state.true_airspeed_mps, state.altitude_m, state.weight_n,
                       state.load_factor)
-        atm, mach, q, t, fuel, coef, aero, _ = self._forces(v, h, w, n, state.throttle,
-                                                            state.speedbrake)
+        rho, _, mach, (coef, c_aero), (t, fuel, _) = self._air(h, v, state.throttle)
+        q = 0.5 * rho * v**2
+        aero = aerodynamics.trim_coefficients(coef, c_aero, q, n, w, state.speedbrake,
+                                              self.wing_area_m2,
+                                              t if ac.drag_on_normal_force else None)
         qs = q * self.wing_area_m2
         n_hi, _, _ = aerodynamics.state_limits(ac, coef[1] * qs / w, t, w, coef[0] * qs,
                                                need_min=False)
@@ -312,7 +320,7 @@ class Simulation:
         return Outputs(
             time_s=state.time_s, north_m=state.north_m, east_m=state.east_m, altitude_m=h,
             true_airspeed_mps=v,
-            calibrated_airspeed_mps=calibrated_airspeed(mach, atm.pressure_pa),
+            calibrated_airspeed_mps=calibrated_airspeed(mach, static_pressure_pa(h)),
             mach=mach, dynamic_pressure_pa=q, flight_path_angle_rad=gam,
             heading_rad=state.heading_rad, bank_angle_rad=phi,
             roll_rate_rad_s=state.roll_rate_rad_s, angle_of_attack_rad=a, pitch_angle_rad=theta,

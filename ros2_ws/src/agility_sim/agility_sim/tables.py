@@ -17,9 +17,11 @@ import bisect
 
 import numpy as np
 
-#: Axes up to this many points are searched by comparisons (faster than a binary search
-#: for a batch); longer ones by ``np.searchsorted``. Both give the same cell.
+#: Batches larger than _SEARCH_MAX on axes up to _SHORT_AXIS points are searched by
+#: comparisons against every inner node (faster there than a binary search); the rest by
+#: ``np.searchsorted``. Both give the same cell (NaN: either, its fraction is NaN).
 _SHORT_AXIS = 16
+_SEARCH_MAX = 2048
 
 
 class _Axis:
@@ -28,7 +30,8 @@ class _Axis:
     def __init__(self, x: np.ndarray) -> None:
         self.x = x
         self.lo, self.hi = float(x[0]), float(x[-1])
-        self.inner = x[1:-1].reshape(-1, 1)
+        self.inner = np.ascontiguousarray(x[1:-1])
+        self.inner_col = self.inner.reshape(-1, 1)
         self.inv_width = 1.0 / np.diff(x)
         self.last_cell = x.size - 2
         self._nodes = [float(v) for v in x]
@@ -41,14 +44,13 @@ class _Axis:
             xc = min(max(xf, self.lo), self.hi)  # NaN stays NaN (and counts as clamped)
             i = max(min(bisect.bisect_right(self._nodes, xc) - 1, self.last_cell), 0)
             return i, (xc - self._nodes[i]) * self._inv_width[i], xc != xf
-        xc = np.clip(x, self.lo, self.hi)
-        if self.x.size <= _SHORT_AXIS:
-            # number of inner nodes <= x, i.e. searchsorted(side="right") - 1, clipped
-            below = (xc.reshape(1, -1) >= self.inner).view(np.uint8)
+        xc = np.minimum(np.maximum(x, self.lo), self.hi)  # np.clip's values, two ufunc calls
+        # the cell: the number of inner nodes <= x (x is within the axis now)
+        if xc.size > _SEARCH_MAX and self.x.size <= _SHORT_AXIS:
+            below = (xc.reshape(1, -1) >= self.inner_col).view(np.uint8)
             i = below.sum(axis=0, dtype=np.uint8).astype(np.intp).reshape(xc.shape)
         else:
-            i = np.minimum(np.searchsorted(self.x, xc, side="right") - 1, self.last_cell)
-            i = np.maximum(i, 0)
+            i = np.searchsorted(self.inner, xc, side="right")
         t = (xc - self.x.take(i)) * self.inv_width.take(i)
         return i, t, xc != x
 
@@ -68,9 +70,12 @@ class Table1D:
             raise ValueError("a table needs at least two points on its axis")
         self._axis = _Axis(self.x)
         rows = self.y.reshape(-1, self.x.size)
-        # per quantity: the node values and the steps to the next node (contiguous rows)
-        self._rows = [(np.ascontiguousarray(r[:-1]), np.diff(r)) for r in rows]
-        self._rows_scalar = [(list(y0), list(dy)) for y0, dy in self._rows]  # np.float64s
+        # per quantity: the node values and the steps to the next node, stacked so that one
+        # take per array serves every quantity
+        self._y0 = np.ascontiguousarray(rows[:, :-1])
+        self._dy = np.ascontiguousarray(np.diff(rows, axis=1))
+        self._rows_scalar = [(list(y0), list(dy))
+                             for y0, dy in zip(self._y0, self._dy, strict=True)]
 
     def __call__(self, x) -> tuple[np.ndarray, np.ndarray]:
         """Return (y, clamped) at ``x``; y has shape x.shape or (k, *x.shape)."""
@@ -84,7 +89,7 @@ class Table1D:
         i, t, clamped = self._axis.locate(xa)
         if xa.ndim == 0:
             return [y0[i] + t * dy[i] for y0, dy in self._rows_scalar], clamped
-        return [y0.take(i) + t * dy.take(i) for y0, dy in self._rows], clamped
+        return list(self._y0.take(i, axis=1) + t * self._dy.take(i, axis=1)), clamped
 
 
 class Table2D:
@@ -101,15 +106,16 @@ class Table2D:
         # steps along y and along x, and the twist, so that the bilinear form is
         # z00 + ty dzy + tx (dzx + ty dzxy).
         self._ncell_y = self.y.size - 1
-        self._cells = []
-        for zk in self.z.reshape(-1, self.x.size, self.y.size):
-            z00 = zk[:-1, :-1]
-            dzy = zk[:-1, 1:] - z00
-            dzx = zk[1:, :-1] - z00
-            dzxy = zk[1:, 1:] - zk[1:, :-1] - dzy
-            self._cells.append(tuple(np.ascontiguousarray(c).ravel()
-                                     for c in (z00, dzy, dzx, dzxy)))
-        self._cells_scalar = [tuple(list(c) for c in cells) for cells in self._cells]
+        zk = self.z.reshape(-1, self.x.size, self.y.size)
+        z00 = zk[:, :-1, :-1]
+        dzy = zk[:, :-1, 1:] - z00
+        dzx = zk[:, 1:, :-1] - z00
+        dzxy = zk[:, 1:, 1:] - zk[:, 1:, :-1] - dzy
+        # (4, quantities, cells): one take serves every quantity and coefficient
+        self._cells = np.ascontiguousarray(
+            np.stack([c.reshape(zk.shape[0], -1) for c in (z00, dzy, dzx, dzxy)]))
+        self._cells_scalar = [tuple(list(self._cells[c, k]) for c in range(4))
+                              for k in range(zk.shape[0])]
 
     def __call__(self, x, y) -> tuple[np.ndarray, np.ndarray]:
         """Return (z, clamped) at (``x``, ``y``), broadcast together."""
@@ -129,12 +135,10 @@ class Table2D:
             # the same operations in the same order as the array path below
             return [((ty * dzxy[cell] + dzx[cell]) * tx + z00[cell]) + ty * dzy[cell]
                     for z00, dzy, dzx, dzxy in self._cells_scalar], cx | cy
-        out = []
-        for z00, dzy, dzx, dzxy in self._cells:
-            z = ty * dzxy.take(cell)
-            z += dzx.take(cell)
-            z *= tx
-            z += z00.take(cell)
-            z += ty * dzy.take(cell)
-            out.append(z)
-        return out, cx | cy
+        z00, dzy, dzx, dzxy = self._cells.take(cell, axis=2)  # each (quantities, *shape)
+        z = ty * dzxy
+        z += dzx
+        z *= tx
+        z += z00
+        z += ty * dzy
+        return list(z), cx | cy
