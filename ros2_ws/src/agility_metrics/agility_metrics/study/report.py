@@ -60,10 +60,13 @@ KNOWN_DIFFERENCES = (
      "Table 25 (instant unload and power) reproduces to 1.3 %, so the aircraft's acceleration "
      "is right. Table 28's baselines take longer than our -2 g/s unload to 0 g (4.5 s for "
      "4.8, 5.5 s for 6.2) and the g-onset one dives less (-13.1 vs -11.4 deg): the thesis's "
-     "unload behaves like our -1.5 g/s. An unload target of 0.1 g would bring both Table 28 "
-     "baselines within 10 % but moves Table 25's flight-path angle 11.5 % off, so the "
-     "target stays 0 g; the difference is in how the thesis flew the unload, which we do "
-     "not tune."),
+     "unload behaves like our -1.5 g/s, which is the stated -2 g/s divided by "
+     "1 + T cos(alpha)/(C_L_alpha q S) = 1.34 at the start. Flown at -1.5 g/s, all ten "
+     "baseline outputs of Table 28 are within 10 % (tests/test_study_unload.py), and Table "
+     "25 is unchanged. An unload target of 0.1 g would also bring both baselines within 10 % "
+     "but moves Table 25's flight-path angle 11.5 % off. We fly the stated rate and target "
+     "(-2 g/s of the normal load factor, to 0 g): the difference is in how the thesis "
+     "flew the unload, which we do not tune."),
     ("Herbst axial agility (Tables 7, 9)",
      "Turn and pitch agility reproduce to 0.5 % (they follow psi'' = -psi' V'/V); axial "
      "agility depends on the rate of change of thrust minus drag along the path (thrust "
