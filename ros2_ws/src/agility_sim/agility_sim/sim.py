@@ -106,7 +106,7 @@ class Simulation:
         self.dt_s = float(dt_s)
         d = self.design
         self.wing_area_m2 = aircraft.wing_area_m2 * np.asarray(d.wing_area_scale, dtype=float)
-        self._air_memo: tuple | None = None  #: (h, V, power level, _air result) of the last
+        self._air_memo: tuple | None = None  #: (h, V, power level, result) of the last _air
 
     # -- initial conditions -------------------------------------------------------------
     def initial_state(self, altitude_m, mach, *, flight_path_angle_rad=0.0, heading_rad=0.0,
