@@ -11,9 +11,9 @@ Both passes reduce every run with compute_maneuver_metrics, and the sampled sing
 checked against their batch members (DT, V/V_c, CCT identical to 1e-9).
 
 This machine's speed drifts by tens of percent from minute to minute (shared cores), so the
-batch is timed as the best of ``--repeats`` passes, and the JSBSim F-16 anchor of DESIGN.md
-(about 56,000 steps/s on this machine kind) is measured in the same run: the batch time is
-also given scaled to the anchor's speed, the fair reading of the 5-s goal.
+batch is timed as the best of ``--repeats`` passes. The JSBSim F-16 anchor of DESIGN.md
+(about 56,000 steps/s on this machine kind) is measured in the same run, and the batch's
+trajectory-steps per second (aircraft x steps / s) are given as a ratio to it.
 
 Run: ``tools/env.sh python benchmarks/bench_maps.py [--full] [--sample N] [--repeats N]``.
 """
@@ -98,10 +98,11 @@ def main() -> int:
     if jsb is None:
         print("JSBSim: not installed (pip package 'jsbsim'); no anchor")
     else:
+        rate = n * (steps - 1) / t_batch
         speed = jsb / ANCHOR_JSBSIM_STEPS_S
-        print(f"anchor:        JSBSim F-16 {jsb:,.0f} steps/s = {speed:.2f} x DESIGN.md's "
-              f"{ANCHOR_JSBSIM_STEPS_S:,.0f}; batch at the anchor's speed "
-              f"{t_batch * speed:.2f} s (goal < 5 s)")
+        print(f"anchor:        JSBSim F-16 {jsb:,.0f} steps/s ({speed:.2f} x "
+              f"DESIGN.md's {ANCHOR_JSBSIM_STEPS_S:,.0f}); the batch {rate:,.0f} "
+              f"trajectory-steps/s = {rate / jsb:.2f} x JSBSim")
     print(f"at dt 0.01 s:  {t_fine:7.2f} s batched; DT, V/Vc, CCT differ from the "
           f"{MAP_DT_S} s map by {100 * dev:.2f} % at most")
     return 0
