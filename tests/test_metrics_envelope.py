@@ -12,6 +12,7 @@ import math
 import pathlib
 import subprocess
 
+import numpy as np
 import pytest
 from agility_metrics.envelope import check_grid, make_envelope
 from agility_metrics.envelope.trajectory_charts import MAP_DT_S
@@ -154,3 +155,23 @@ def test_bad_grids_are_one_line_errors(f99a, tmp_path):
                            "0.5", "9", "--quiet"], capture_output=True, text=True, timeout=60)
     assert proc.returncode == 2
     assert proc.stderr.count("\n") == 1 and "--mach" in proc.stderr
+
+
+def test_thesis_controls_reproduce_table_15_and_the_aircraft_limits_cost_time(f99a):
+    """--controls thesis flies the combat cycle as Tables 14-16 were flown (no control-rate
+    limits): Table 15's DT 25,701 ft s and CCT 11.3 s at M 0.4, 10,000 ft, within 10 %; at
+    the aircraft's own limits the roll-in costs time, so DT and CCT are larger."""
+    from agility_metrics.envelope.trajectory_charts import fly_combat_cycles
+
+    alt, mach = np.array([10000.0]), np.array([0.4])
+    thesis = fly_combat_cycles(f99a, alt, mach, progress=False, controls="thesis")
+    own = fly_combat_cycles(f99a, alt, mach, progress=False)
+    assert thesis.dt_m_s[0, 0] / FT == pytest.approx(25701.0, rel=0.10)
+    assert thesis.cct_s[0, 0] == pytest.approx(11.3, rel=0.10)
+    assert own.dt_m_s[0, 0] > thesis.dt_m_s[0, 0] and own.cct_s[0, 0] > thesis.cct_s[0, 0]
+
+
+def test_unknown_controls_is_a_one_line_error(tmp_path):
+    r = subprocess.run([str(AGILITY), "envelope", "--out", str(tmp_path), "--controls", "x"],
+                       capture_output=True, text=True)
+    assert r.returncode == 2 and "controls" in r.stderr and "Traceback" not in r.stderr

@@ -26,6 +26,9 @@ def register(sub) -> None:
                    help="altitude of the charts against Mach [ft] (default 10000)")
     p.add_argument("--no-trajectories", action="store_true",
                    help="skip the flown (Kalviste) charts")
+    p.add_argument("--controls", choices=("aircraft", "thesis"), default="aircraft",
+                   help="fly the Kalviste turns at the aircraft's roll and g-onset limits "
+                        "(default) or without control-rate limits, as the thesis did")
     p.add_argument("--quiet", action="store_true", help="no progress bar")
     p.set_defaults(func=run)
 
@@ -35,7 +38,8 @@ def run(args) -> int:
 
     ac = get_aircraft(args.aircraft)
     paths = make_envelope(ac, args.out, args.alt_ft, args.mach, args.ref_alt_ft,
-                          trajectories=not args.no_trajectories, progress=not args.quiet)
+                          trajectories=not args.no_trajectories, progress=not args.quiet,
+                          controls=args.controls)
     for p in paths:
         sys.stdout.write(f"{p}\n")
     return 0

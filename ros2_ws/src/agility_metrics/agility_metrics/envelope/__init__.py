@@ -39,12 +39,15 @@ def check_grid(ac: Aircraft, alt_ft: Sequence[float], machs: Sequence[float]):
 
 def make_envelope(ac: Aircraft, out_dir: str | Path, alt_ft: Sequence[float] = DEFAULT_ALT_FT,
                   machs: Sequence[float] = DEFAULT_MACH, ref_alt_ft: float = 10000.0,
-                  trajectories: bool = True, progress: bool = True) -> list[Path]:
+                  trajectories: bool = True, progress: bool = True,
+                  controls: str = "aircraft") -> list[Path]:
     """Draw every chart into ``out_dir``; returns the PNG paths (each has a CSV beside it).
 
     ``ref_alt_ft`` is the altitude of the line charts (against Mach); the maps cover the
-    (altitude, Mach) grid. ``trajectories=False`` skips the flown (Kalviste) charts.
+    (altitude, Mach) grid. ``trajectories=False`` skips the flown (Kalviste) charts;
+    ``controls`` is how they are flown (trajectory_charts: ``aircraft`` or ``thesis``).
     """
+    trajectory_charts.controls_params(controls)  # an unknown choice fails before any work
     a, m = check_grid(ac, alt_ft, machs)
     if not (0.0 <= ref_alt_ft <= 60000.0):
         raise InputRangeError("--ref-alt-ft", ref_alt_ft, "0..60000 ft")
@@ -66,13 +69,14 @@ def make_envelope(ac: Aircraft, out_dir: str | Path, alt_ft: Sequence[float] = D
         point_charts.doghouse_chart(ac, out, h, line),
     ]
     if trajectories:
-        grid = trajectory_charts.fly_combat_cycles(ac, a, m, progress)
+        grid = trajectory_charts.fly_combat_cycles(ac, a, m, progress, controls)
         paths += trajectory_charts.kalviste_map_charts(ac, out, grid)
         k = int(np.argmin(np.abs(a - ref_alt_ft)))
         paths.append(trajectory_charts.v_over_vc_heading_chart(ac, out, grid, k))
         fixed = trajectory_charts.fly_fixed_g_turns(ac, a[k] * FT_M, m, FIXED_G_CONTOURS,
-                                                    progress)
-        paths.append(trajectory_charts.dt_mach_chart(ac, out, a[k] * FT_M, m, fixed, grid, k))
+                                                    progress, controls)
+        paths.append(trajectory_charts.dt_mach_chart(ac, out, a[k] * FT_M, m, fixed, grid, k,
+                                                     controls))
     return paths
 
 

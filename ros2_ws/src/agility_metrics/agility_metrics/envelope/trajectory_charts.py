@@ -3,6 +3,11 @@
 Each chart flies its whole grid in one batched ``fly()`` call (the batch core), with a
 progress bar on stderr, and reduces every member with :func:`compute_maneuver_metrics`,
 the same function as ``agility fly --json``.
+
+``controls`` says how the turns are flown: ``"aircraft"`` at the aircraft's own roll-rate
+and g-onset limits (the airplane as it flies), ``"thesis"`` without control-rate limits,
+as the thesis flew its Kalviste and Dorn runs (study.settings.KALVISTE_CONTROLS; Tables
+14-19). Every chart title names the choice.
 """
 
 from __future__ import annotations
@@ -22,6 +27,7 @@ from agility_metrics.envelope.charts import contour_map, figure, grid_rows, save
 from agility_metrics.maneuver_metrics import compute_maneuver_metrics, metric_context
 from agility_metrics.metrics import kalviste
 from agility_metrics.point import load_factor_available
+from agility_metrics.study.settings import KALVISTE_CONTROLS
 
 DEG = math.pi / 180.0
 MAX_TIME_S = 30.0  #: cap on each run (points that cannot regain speed stop here)
@@ -29,6 +35,18 @@ MAX_TIME_S = 30.0  #: cap on each run (points that cannot regain speed stop here
 #: time; DT, V/V_c and CCT stay within 0.6 % of the 0.01-s values (median 0.1 %; tested in
 #: tests/test_metrics_envelope.py)
 MAP_DT_S = 0.02
+#: how the turns are flown: the maneuver parameters and the words in the chart titles
+CONTROLS = {"aircraft": ({}, "aircraft's roll and g-onset limits"),
+            "thesis": (dict(KALVISTE_CONTROLS), "no control-rate limits, as the thesis")}
+
+
+def controls_params(controls: str) -> dict[str, float]:
+    """The maneuver parameters of a ``controls`` choice (see the module docstring)."""
+    if controls not in CONTROLS:
+        from agility_sim.errors import UnknownNameError
+
+        raise UnknownNameError("controls", controls, list(CONTROLS))
+    return dict(CONTROLS[controls][0])
 
 
 def _progress(desc: str, enabled: bool):
@@ -52,9 +70,9 @@ def _progress(desc: str, enabled: bool):
 class CombatCycleGrid:
     """Kalviste/Dorn metrics of combat cycles over an (altitude, Mach) grid (NaN: no data)."""
 
-    def __init__(self, alt_ft: np.ndarray, machs: np.ndarray) -> None:
+    def __init__(self, alt_ft: np.ndarray, machs: np.ndarray, controls: str = "aircraft") -> None:
         shape = (alt_ft.size, machs.size)
-        self.alt_ft, self.machs = alt_ft, machs
+        self.alt_ft, self.machs, self.controls = alt_ft, machs, controls
         self.dt_m_s = np.full(shape, np.nan)
         self.v_over_vc = np.full(shape, np.nan)
         self.cct_s = np.full(shape, np.nan)
@@ -63,19 +81,21 @@ class CombatCycleGrid:
 
 
 def fly_combat_cycles(ac: Aircraft, alt_ft: np.ndarray, machs: np.ndarray,
-                      progress: bool = True) -> CombatCycleGrid:
-    """One batched run of ``combat_cycle`` over the feasible grid points.
+                      progress: bool = True, controls: str = "aircraft") -> CombatCycleGrid:
+    """One batched run of ``combat_cycle`` over the feasible grid points, flown with
+    ``controls`` (see the module docstring).
 
     A point is feasible if 1 g is available at entry (C_Lmax q S / W >= 1.05).
     """
-    grid = CombatCycleGrid(alt_ft, machs)
+    params = {"max_time_s": MAX_TIME_S, **controls_params(controls)}
+    grid = CombatCycleGrid(alt_ft, machs, controls)
     mm, aa = np.meshgrid(machs, alt_ft)
     n_av, _ = load_factor_available(ac, aa * FT_M, mm)
     ok = (n_av >= 1.05) & (mm < ac.mach_max)
     idx = np.argwhere(ok)
     if idx.size == 0:
         return grid
-    man = build_maneuver("combat_cycle", {"max_time_s": MAX_TIME_S})
+    man = build_maneuver("combat_cycle", params)
     cb, close = _progress("combat cycles", progress)
     try:
         run = fly(man, ac, MAP_DT_S, mach=mm[ok], altitude_ft=aa[ok], progress=cb)
@@ -107,8 +127,8 @@ def kalviste_map_charts(ac: Aircraft, out: Path, grid: CombatCycleGrid) -> list[
         fig, (ax,) = figure()
         contour_map(ax, mm, aa, z, label, cmap="viridis_r" if stem != "v_over_vc_alt_mach"
                     else "viridis")
-        ax.set_title(f"{title} (180 deg max-performance level turn, max A/B), {ac.name}",
-                     fontsize=9)
+        ax.set_title(f"{title}, {ac.name}\n180 deg max-performance level turn, max A/B, "
+                     f"{CONTROLS[grid.controls][1]}", fontsize=9)
         ax.set_xlabel("initial Mach")
         ax.set_ylabel("altitude [ft]")
         paths.append(save(fig, out, stem, ("altitude_ft", "mach", "dt_ft_s", "v_over_vc",
@@ -137,7 +157,8 @@ def v_over_vc_heading_chart(ac: Aircraft, out: Path, grid: CombatCycleGrid,
         ax.axvline(psi_mark, color="0.6", lw=0.8, ls="--")
     ax.set_xlim(0.0, 185.0)
     ax.set_title(f"Relative energy state through the turn, {grid.alt_ft[alt_index]:,.0f} ft, "
-                 f"{ac.name} (two-turn criterion: V/V_c >= 1 at 180 deg)", fontsize=9)
+                 f"{ac.name}\n(two-turn criterion: V/V_c >= 1 at 180 deg; "
+                 f"{CONTROLS[grid.controls][1]})", fontsize=9)
     ax.set_xlabel("heading change [deg]")
     ax.set_ylabel("V/V_c [-]")
     ax.grid(alpha=0.3)
@@ -147,8 +168,10 @@ def v_over_vc_heading_chart(ac: Aircraft, out: Path, grid: CombatCycleGrid,
 
 
 def fly_fixed_g_turns(ac: Aircraft, h_m: float, machs: np.ndarray, load_factors,
-                      progress: bool = True) -> dict[float, np.ndarray]:
-    """DT of 180-deg level turns at fixed N_z: one batch over (N_z, Mach).
+                      progress: bool = True, controls: str = "aircraft"
+                      ) -> dict[float, np.ndarray]:
+    """DT of 180-deg level turns at fixed N_z: one batch over (N_z, Mach), flown with
+    ``controls``.
 
     A turn counts if N_z is available at entry and held within 0.05 g once reached.
     """
@@ -159,7 +182,8 @@ def fly_fixed_g_turns(ac: Aircraft, h_m: float, machs: np.ndarray, load_factors,
     if not np.any(ok):
         return out
     n_cmd = n_grid[ok]
-    base = build_maneuver("level_turn", {"max_time_s": MAX_TIME_S, "duration_s": MAX_TIME_S})
+    base = build_maneuver("level_turn", {"max_time_s": MAX_TIME_S, "duration_s": MAX_TIME_S,
+                                         **controls_params(controls)})
     seg = L.Segment("turn", L.LevelBank(1), L.LoadFactor(n_cmd), L.Power(1.0), 0.0,
                     L.HeadingChange(math.pi), capture=True)
     man = dataclasses.replace(base, name="fixed_g_turn", segments=(seg,),
@@ -182,7 +206,7 @@ def fly_fixed_g_turns(ac: Aircraft, h_m: float, machs: np.ndarray, load_factors,
 
 def dt_mach_chart(ac: Aircraft, out: Path, h_m: float, machs: np.ndarray,
                   fixed: dict[float, np.ndarray], grid: CombatCycleGrid | None,
-                  alt_index: int | None) -> Path:
+                  alt_index: int | None, controls: str = "aircraft") -> Path:
     """DT vs Mach with N_z contours (Fig. 47), and the max-performance turn."""
     fig, (ax,) = figure()
     rows = []
@@ -195,7 +219,8 @@ def dt_mach_chart(ac: Aircraft, out: Path, h_m: float, machs: np.ndarray,
         ax.plot(grid.machs, d, "k-", lw=2.0, label="max available N_z (combat cycle)")
         rows += [("max available", math.nan, float(m), float(x))
                  for m, x in zip(grid.machs, d, strict=True) if np.isfinite(x)]
-    ax.set_title(f"Kalviste DT parameter, 180 deg level turns, {h_m / FT_M:,.0f} ft, {ac.name}")
+    ax.set_title(f"Kalviste DT parameter, 180 deg level turns, {h_m / FT_M:,.0f} ft, {ac.name}"
+                 f"\n{CONTROLS[controls][1]}", fontsize=9)
     ax.set_xlabel("initial Mach")
     ax.set_ylabel("DT [ft s]")
     ax.set_yscale("log")
