@@ -13,7 +13,9 @@ checked against their batch members (DT, V/V_c, CCT identical to 1e-9).
 This machine's speed drifts by tens of percent from minute to minute (shared cores), so the
 batch is timed as the best of ``--repeats`` passes. The JSBSim F-16 anchor of DESIGN.md
 (about 56,000 steps/s on this machine kind) is measured in the same run, and the batch's
-trajectory-steps per second (aircraft x steps / s) are given as a ratio to it.
+aircraft-steps per second of flying (each aircraft counted to its own end; the 0.02-s steps
+of the map against JSBSim's own steps, so a ratio of steps, not of simulated time) are given
+as a ratio to it.
 
 Run: ``tools/env.sh python benchmarks/bench_maps.py [--full] [--sample N] [--repeats N]``.
 """
@@ -67,6 +69,7 @@ def main() -> int:
         passes.append((time.perf_counter() - t0, t_fly))
     t_batch, t_fly = min(passes)
     steps = run.history["time_s"].shape[0]
+    flown = int(np.sum(run.end_step))  # aircraft-steps to each aircraft's own end
 
     idx = np.arange(n) if args.full else np.unique(np.linspace(0, n - 1, args.sample).astype(int))
     t0 = time.perf_counter()
@@ -98,11 +101,11 @@ def main() -> int:
     if jsb is None:
         print("JSBSim: not installed (pip package 'jsbsim'); no anchor")
     else:
-        rate = n * (steps - 1) / t_batch
+        rate = flown / t_fly
         speed = jsb / ANCHOR_JSBSIM_STEPS_S
         print(f"anchor:        JSBSim F-16 {jsb:,.0f} steps/s ({speed:.2f} x "
-              f"DESIGN.md's {ANCHOR_JSBSIM_STEPS_S:,.0f}); the batch {rate:,.0f} "
-              f"trajectory-steps/s = {rate / jsb:.2f} x JSBSim")
+              f"DESIGN.md's {ANCHOR_JSBSIM_STEPS_S:,.0f}); the batch flies {rate:,.0f} "
+              f"aircraft-steps/s = {rate / jsb:.2f} x JSBSim")
     print(f"at dt 0.01 s:  {t_fine:7.2f} s batched; DT, V/Vc, CCT differ from the "
           f"{MAP_DT_S} s map by {100 * dev:.2f} % at most")
     return 0

@@ -2,10 +2,10 @@
 
 The study flies the stated -2 g/s (study.settings). Table 28's two baselines then miss by
 up to 15 % in the flight-path angle and 11 % in the time, while Table 25 (instant unload)
-holds to 1.3 %. The study report explains it: flown at -1.5 g/s, the stated rate over
-1 + T cos(alpha)/(C_L_alpha q S) = 1.34 at the start, all ten baseline outputs of Table 28
-come within 10 %. These tests keep that explanation true: they fail if the model or the
-settings move away from it.
+holds to 1.3 %. The study report says what the thesis's unload behaves as: flown at 0.7 to
+0.8 of the stated rate (about -1.5 g/s), all ten baseline outputs of Table 28 come within
+10 %. Why the thesis's unload was slower than stated is not known. These tests keep the
+report's statement true: they fail if the model or the settings move away from it.
 """
 
 from __future__ import annotations
@@ -41,9 +41,10 @@ def _errors(study: str, onset_factor: float) -> list[float]:
                                              strict=True)]
 
 
+@pytest.mark.parametrize("factor", [0.7, 0.75, 0.8])
 @pytest.mark.parametrize("study", sorted(TABLE_28))
-def test_at_an_effective_minus_1_5_g_s_table_28_is_within_10_percent(study):
-    assert max(_errors(study, 0.75)) < 0.10
+def test_at_about_minus_1_5_g_s_table_28_is_within_10_percent(study, factor):
+    assert max(_errors(study, factor)) < 0.10
 
 
 def test_at_the_stated_minus_2_g_s_the_documented_cells_miss():

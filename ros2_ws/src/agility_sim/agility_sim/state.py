@@ -32,7 +32,13 @@ POWER_RATE = 1
 
 
 class SimState(NamedTuple):
-    """Integrated point-mass state plus the pilot-input (actuator) states."""
+    """Integrated point-mass state plus the pilot-input (actuator) states.
+
+    States are values: make a new one (``_replace``) rather than writing into its arrays.
+    Simulation remembers its last air-data lookup by the identity of a state's altitude,
+    airspeed and power-level arrays (and hands the looked-up arrays out in Outputs), so an
+    array written in place would be served stale results.
+    """
 
     time_s: np.ndarray
     step: np.ndarray  #: integer step index
