@@ -265,3 +265,17 @@ def test_a_lat_is_exactly_inverse_dt_over_ea(cycles, mach):
         assert "pathological" in m["a_lat_per_m2_s2"].reason
     if mach == 0.8:
         assert m["energy_agility_m_s"].value > 0 and m["a_lat_per_m2_s2"].reason == ""
+
+
+# ---- Eidetics pitch-rate proxies of trajectory 1 (Table 29) -------------------------------
+def test_pitch_rate_proxies_table_29(f99a):
+    """The vertical loop at M 0.8 with the 10 g/s onset (Table 29's baseline, flown as
+    Table 26): 30 deg over the mean pitch rate of the first 1 s and 5 s. The 1-s proxy is
+    set by how fast angle of attack builds, i.e. by C_L_alpha at M 0.8 (the F-99A's is the
+    low-speed slope; with x1.15 it was 20 % high); 1.017 s and 1.136 s in the thesis."""
+    man = build_maneuver("vertical_loop", {}, mach=0.8, altitude_ft=10000.0)
+    h = fly(man, f99a).single()
+    m = compute_maneuver_metrics(man.name, h, None, metric_context(f99a, man.name, h,
+                                                                  man.params))
+    assert m["pitch_agility_proxy_s"].value == pytest.approx(1.017, rel=0.12)
+    assert m["pitch_agility_proxy_5s_s"].value == pytest.approx(1.136, rel=0.05)

@@ -52,8 +52,9 @@ AERO_MACH = [0.0, 0.2728, 0.4, 0.6, 0.8, 0.9, 1.0, 1.1, 1.2, 1.6, 2.0, 2.5]
 ALPHA_MAX_DEG = 30.0  # [R] typical fighter; C_Lmax is reached there at low speed
 CLMAX_LOW = 1.6
 #: lift-curve slope [1/rad]: C_Lmax at alpha_max at low speed (so T sin(alpha) at C_Lmax is
-#: the ~0.7 g the thesis's trajectory turns need, METRICS.md §9 item 9); Mach shape [R]
-CLA_SHAPE = [1.0, 1.0, 1.0, 1.05, 1.15, 1.225, 1.15, 1.0, 0.9, 0.75, 0.65, 0.575]
+#: the ~0.7 g the thesis's trajectory turns need, METRICS.md §9 item 9); flat in Mach up to
+#: M 1.1, as the thesis's one linear C_L-alpha relation (Fig. 12), falling supersonic [R]
+CLA_SHAPE = [1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 0.9, 0.75, 0.65, 0.575]
 CLA = [round(CLMAX_LOW / np.radians(ALPHA_MAX_DEG) * f, 4) for f in CLA_SHAPE]
 CLMAX = [1.6, 1.6, 1.6, 1.6, 1.6, 1.45, 1.3, 1.2, 1.1, 1.0, 0.95, 0.9]
 CD0 = [0.020, 0.020, 0.020, 0.020, 0.020, 0.022, 0.038, 0.045, 0.045, 0.042, 0.040, 0.038]

@@ -82,7 +82,9 @@ KNOWN_DIFFERENCES = (
      "190.7 ft/s^2 over 2 s); its states are not stated. We use the Table 10 states with the "
      "spool time x (1 + d), so the values are lower but the slope (-1.280) is the same."),
     ("Eidetics pitch agility (Tables 29, 31)",
-     "The 1-s mean pitch rate depends on how angle of attack builds during the g-onset. "
+     "The 1-s mean pitch rate depends on how angle of attack builds during the g-onset: "
+     "trajectory 1's is 26.7 deg/s against Table 29's 29.5 (the 5-s mean 25.9 against "
+     "26.4), with the F-99A's one lift-curve slope for all subsonic Machs. "
      "Trajectory 3 ends before 5 s (the thesis's baseline too, at 4.8 s), so the 5-s mean "
      "is undefined for it here; the thesis printed one anyway."),
     ("Table 6, trajectory 3 pitch rows",
