@@ -4,8 +4,9 @@ The study flies the stated -2 g/s (study.settings). Table 28's two baselines the
 up to 15 % in the flight-path angle and 11 % in the time, while Table 25 (instant unload)
 holds to 1.3 %. The study report says what the thesis's unload behaves as: flown at 0.7 to
 0.8 of the stated rate (about -1.5 g/s), all ten baseline outputs of Table 28 come within
-10 %. Why the thesis's unload was slower than stated is not known. These tests keep the
-report's statement true: they fail if the model or the settings move away from it.
+10 %. Table 31's 1-s pitch rates of the same runs agree with the stated rate instead, so
+what the thesis's unload was is not known. These tests keep the report's statement true:
+they fail if the model or the settings move away from it.
 """
 
 from __future__ import annotations
