@@ -106,7 +106,7 @@ class Simulation:
         self.dt_s = float(dt_s)
         d = self.design
         self.wing_area_m2 = aircraft.wing_area_m2 * np.asarray(d.wing_area_scale, dtype=float)
-        self._air_memo: tuple | None = None  #: (h, V, power level, result) of the last _air
+        self._air_memo: tuple | None = None  #: ((h, V, power level, W), result) of the last _air
 
     # -- initial conditions -------------------------------------------------------------
     def initial_state(self, altitude_m, mach, *, flight_path_angle_rad=0.0, heading_rad=0.0,
@@ -169,24 +169,28 @@ class Simulation:
         return s
 
     # -- models ---------------------------------------------------------------------
-    def _air(self, h, v, throttle):
-        """(density, speed of sound, Mach, (aero coefficients, clamped), propulsion.thrust)
-        at altitude h, true airspeed V and power level: the lookups every evaluation at a
-        state starts with.
+    def _air(self, h, v, throttle, w):
+        """(density, speed of sound, Mach, (aero coefficients, clamped), propulsion.thrust,
+        aerodynamics.state_limits) at altitude h, true airspeed V, power level and weight:
+        the lookups every evaluation at a state starts with, and its available load factors.
 
-        The last result is remembered by the identity of its three arrays (states are
-        never modified in place), so a step's end, the outputs of the state it makes and
-        the next step's start share one set of lookups.
+        The last result is remembered by the identity of its four arrays (states are never
+        modified in place), so a step's end, the outputs of the state it makes and the next
+        step's start share one set of lookups and limits.
         """
         memo = self._air_memo
-        if memo is not None and memo[0] is h and memo[1] is v and memo[2] is throttle:
-            return memo[3]
+        if memo is not None and all(a is b for a, b in zip(memo[0], (h, v, throttle, w),
+                                                         strict=True)):
+            return memo[1]
         ac = self.aircraft
         rho, sos = density_and_speed_of_sound(h)
         mach = v / sos
-        air = (rho, sos, mach, ac.aero.fields(mach),
-               propulsion.thrust(ac, h, mach, throttle, self.design.thrust_scale))
-        self._air_memo = (h, v, throttle, air)
+        coef, c_aero = ac.aero.fields(mach)
+        thrust = propulsion.thrust(ac, h, mach, throttle, self.design.thrust_scale)
+        qs = 0.5 * rho * v * v * self.wing_area_m2
+        limits = aerodynamics.state_limits(ac, coef[1] * qs / w, thrust[0], w, coef[0] * qs)
+        air = (rho, sos, mach, (coef, c_aero), thrust, limits)
+        self._air_memo = ((h, v, throttle, w), air)
         return air
 
     def _rates(self, x, n, thr, sb, bank_cos_sin, air=None, thrust=None):
@@ -227,10 +231,10 @@ class Simulation:
         ac, d, dt = self.aircraft, self.design, self.dt_s
         cmd, rejected = controls.sanitize(cmd, lambda: self.hold_commands(state))
         v0, h0, w0 = state.true_airspeed_mps, state.altitude_m, state.weight_n
-        rho0, sos0, mach0, (coef0, c_aero0), thrust0 = self._air(h0, v0, state.throttle)
+        rho0, sos0, mach0, (coef0, c_aero0), thrust0, limits0 = self._air(h0, v0, state.throttle,
+                                                                          w0)
+        n_hi, n_lo, lift_lim = limits0
         qs0 = 0.5 * rho0 * v0 * v0 * self.wing_area_m2
-        n_hi, n_lo, lift_lim = aerodynamics.state_limits(ac, coef0[1] * qs0 / w0, thrust0[0], w0,
-                                                         coef0[0] * qs0)
         p_max, _ = ac.roll_rate_max_rad_s.fields(state.load_factor, mach0)
         # g onset (commanded and limit) is a rate of the normal load factor, what the pilot
         # feels: per unit N_z it moves by 1 + T cos(alpha) / (C_L_alpha q S)
@@ -267,10 +271,7 @@ class Simulation:
         v1, h1, w1 = x1[0], x1[5], x1[6]
 
         # The load factor state stays within the available one at the new (q, M).
-        rho1, _, mach1, (coef1, _), (t1, _, _) = self._air(h1, v1, inp.throttle)
-        qs1 = 0.5 * rho1 * v1 * v1 * self.wing_area_m2
-        n_hi1, n_lo1, _ = aerodynamics.state_limits(ac, coef1[1] * qs1 / w1, t1, w1,
-                                                    coef1[0] * qs1)
+        _, _, mach1, _, _, (n_hi1, n_lo1, _) = self._air(h1, v1, inp.throttle, w1)
         n1 = np.minimum(np.maximum(inp.load_factor, n_lo1), n_hi1)
 
         active = (np.asarray(state.flags) & FLAG_ENDED) == 0
@@ -305,14 +306,12 @@ class Simulation:
         ac = self.aircraft
         v, h, w, n = (state.true_airspeed_mps, state.altitude_m, state.weight_n,
                       state.load_factor)
-        rho, _, mach, (coef, c_aero), (t, fuel, _) = self._air(h, v, state.throttle)
+        rho, _, mach, (coef, c_aero), (t, fuel, _), (n_hi, _, _) = self._air(
+            h, v, state.throttle, w)
         q = 0.5 * rho * v**2
         aero = aerodynamics.trim_coefficients(coef, c_aero, q, n, w, state.speedbrake,
                                               self.wing_area_m2,
                                               t if ac.drag_on_normal_force else None)
-        qs = q * self.wing_area_m2
-        n_hi, _, _ = aerodynamics.state_limits(ac, coef[1] * qs / w, t, w, coef[0] * qs,
-                                               need_min=False)
         a, gam, phi = aero.angle_of_attack_rad, state.flight_path_angle_rad, state.bank_angle_rad
         theta = np.arcsin(np.clip(np.cos(a) * np.sin(gam) + np.sin(a) * np.cos(gam) * np.cos(phi),
                                   -1.0, 1.0))
