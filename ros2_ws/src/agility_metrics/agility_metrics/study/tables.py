@@ -87,7 +87,6 @@ def _value_sections(res: ResultSet, t: ThesisTable):
         yield b, rows
 
 
-
 def _write_md_csv(out_dir: Path, number: int, md: list[str], header: list[str],
                   rows: list[list]) -> tuple[Path, Path]:
     """Write ``table_NN.md`` and ``table_NN.csv`` into ``out_dir``; return both paths."""
@@ -100,6 +99,7 @@ def _write_md_csv(out_dir: Path, number: int, md: list[str], header: list[str],
         w.writerow(header)
         w.writerows(rows)
     return p_md, p_csv
+
 
 def write_value_table(res: ResultSet, t: ThesisTable, out_dir: Path) -> tuple[Path, Path]:
     """table_NN.md (ours | thesis | Δ%) and table_NN.csv (long format) for a value table."""
