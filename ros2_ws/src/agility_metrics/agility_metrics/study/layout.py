@@ -7,6 +7,7 @@ transcription and of the thesis's own arithmetic) and our values into our Tables
 
 from __future__ import annotations
 
+import functools
 from collections.abc import Callable, Sequence
 
 from agility_metrics.study.fit import Fit, fit_series
@@ -99,13 +100,19 @@ def slope_tables(series: Series, tables: Sequence[int] = (3, 4, 5, 6)) -> dict[S
     return out
 
 
-def thesis_series(table: int, metric: str, variation: str):
-    """A :data:`Series` over the thesis's printed tables."""
+def thesis_series(table: int, metric: str, variation: str, view: str = "printed"):
+    """A :data:`Series` over the thesis's tables (printed, unless ``view`` says otherwise)."""
     try:
-        block, row = thesis_table(table).row(metric, variation)
+        block, row = thesis_table(table, view).row(metric, variation)
     except KeyError:
         return None
     return block.levels_pct, row.values
 
 
-__all__ = ["SLOPE_TABLE_OF_TRAJECTORY", "slope_tables", "source_of", "thesis_series"]
+def thesis_series_view(view: str) -> Series:
+    """:func:`thesis_series` in ``view`` ("printed" or "reconstructed")."""
+    return functools.partial(thesis_series, view=view)
+
+
+__all__ = ["SLOPE_TABLE_OF_TRAJECTORY", "slope_tables", "source_of", "thesis_series",
+           "thesis_series_view"]
