@@ -10,10 +10,10 @@ WS_INPUTS := $(shell find $(WS)/src \( -name package.xml -o -name setup.py -o -n
 	-o -name CMakeLists.txt -o -name '*.msg' -o -name '*.yaml' -o -path '*/resource/*' \) -type f)
 PYTEST_ARGS ?=
 
-.PHONY: help setup demo test lint bench clean
+.PHONY: help setup demo test test-fast lint bench clean
 
 help:  ## list the targets
-	@grep -E '^[a-z]+:.*## ' $(MAKEFILE_LIST) | sed 's/:.*## /\t/'
+	@grep -E '^[a-z-]+:.*## ' $(MAKEFILE_LIST) | sed 's/:.*## /\t/'
 
 setup: $(STAMPS)/workspace  ## create .venv, install pinned wheels, build the ROS 2 workspace
 
@@ -41,8 +41,11 @@ $(STAMPS)/workspace: $(STAMPS)/venv $(WS_INPUTS)
 demo: setup  ## fly the standard card on the F-99A and print the metrics
 	./agility demo
 
-test: setup  ## run the test suite
+test: setup  ## run the whole test suite (graph, CLI and study runs included)
 	tools/env.sh python -m pytest -q $(PYTEST_ARGS) tests
+
+test-fast: setup  ## the fast subset (no node graph, no slow runs): under a minute
+	tools/env.sh python -m pytest -q -m "not slow and not graph" $(PYTEST_ARGS) tests
 
 lint: setup  ## ruff over the sources
 	$(VENV)/bin/ruff check ros2_ws/src tests benchmarks tools

@@ -77,7 +77,7 @@ BLASTER = textwrap.dedent("""
     from rclpy.node import Node
     from rclpy.serialization import serialize_message
     from agility_msgs.msg import AircraftState
-    from agility_sim.nodes.qos import STATE
+    from agility_graph.qos import STATE
     n = int(sys.argv[1])
     rclpy.init()
     node = Node("bench_blaster")
@@ -101,7 +101,7 @@ BLASTER = textwrap.dedent("""
 
 def _env() -> dict:
     """An isolated domain, localhost discovery, and the graph's Fast DDS profile."""
-    from agility_metrics.graph.launcher import FASTDDS_PROFILE
+    from agility_graph.launcher import FASTDDS_PROFILE
 
     env = dict(os.environ)
     env.setdefault("ROS_DOMAIN_ID", str(150 + os.getpid() % 50))
@@ -156,8 +156,8 @@ def _flight_rate(log_dir: Path) -> tuple[float, int]:
 
 
 def graph_rate(maneuver: str, full: bool, tmp: Path) -> float:
-    from agility_metrics.graph.launcher import METRIC_FAMILIES, run_card
-    from agility_sim.nodes.card import CardEntry
+    from agility_graph.launcher import METRIC_FAMILIES, run_card
+    from agility_sim.card import CardEntry
 
     name = "full" if full else "loop"
     res = run_card([CardEntry(maneuver)], "f99a", tmp / name if full else None,
@@ -169,8 +169,8 @@ def graph_rate(maneuver: str, full: bool, tmp: Path) -> float:
 
 
 def realtime_jitter(seconds: float, full: bool, tmp: Path) -> dict:
-    from agility_metrics.graph.launcher import METRIC_FAMILIES, run_card
-    from agility_sim.nodes.card import CardEntry
+    from agility_graph.launcher import METRIC_FAMILIES, run_card
+    from agility_sim.card import CardEntry
 
     name = "rt-full" if full else "rt-loop"
     entry = CardEntry("level_turn", overrides={"duration_s": seconds})
@@ -189,9 +189,9 @@ def realtime_jitter(seconds: float, full: bool, tmp: Path) -> dict:
 
 def recorder_rate(n: int, tmp: Path) -> dict:
     """The recorder node under a publisher that sends n states as fast as it can."""
+    from agility_graph.launcher import executable
+    from agility_graph.qos import STATE
     from agility_metrics.bag import BagWriter, open_bag
-    from agility_metrics.graph.launcher import executable
-    from agility_sim.nodes.qos import STATE
 
     env = _env()
     bag = tmp / "recorder"
@@ -199,7 +199,7 @@ def recorder_rate(n: int, tmp: Path) -> dict:
     params.write_text(json.dumps({"/recorder": {"ros__parameters": {
         "bag": str(bag), "topics": [f"{STATE.name}={STATE.type}"]}}}))
     log = (tmp / "recorder.log").open("w")
-    rec = subprocess.Popen([str(executable("agility_metrics", "recorder")), "--ros-args",
+    rec = subprocess.Popen([str(executable("agility_graph", "recorder")), "--ros-args",
                             "--params-file", str(params)], env=env, stdout=log,
                            stderr=subprocess.STDOUT)
     try:

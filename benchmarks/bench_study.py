@@ -5,7 +5,7 @@ Measures, in one run on this machine:
 * headless, batched, ``--jobs`` processes: flying + measuring + recording (rosbag2) every
   run; also without bags, which gives the bag-writing cost per run;
 * batching: the matrix's largest batch flown as one batch and one run at a time;
-* through the node graph (``agility_metrics.graph.launcher``, one graph per run, ``--jobs``
+* through the node graph (``agility_graph.launcher``, one graph per run, ``--jobs``
   in parallel, each in its own ROS domain): a sample of runs, scaled to the matrix
   (``--graph-full`` flies all 121); the overhead per run is the graph's wall time per run
   minus the headless single-run time of the same runs;

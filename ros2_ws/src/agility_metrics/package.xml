@@ -3,17 +3,12 @@
 <package format="3">
   <name>agility_metrics</name>
   <version>0.1.0</version>
-  <description>ROS-free agility-metric functions, data reduction and studies, plus thin metric nodes, recorder, player and the agility command line.</description>
+  <description>ROS-free agility-metric library, bag I/O and offline analysis (data reduction, the thesis study, envelope charts).</description>
   <maintainer email="agility@example.org">agility maintainers</maintainer>
   <license>Apache-2.0</license>
 
     <depend>agility_msgs</depend>
     <depend>agility_sim</depend>
-  <exec_depend>rclpy</exec_depend>
-  <exec_depend>std_msgs</exec_depend>
-  <exec_depend>rosgraph_msgs</exec_depend>
-  <exec_depend>geometry_msgs</exec_depend>
-  <exec_depend>nav_msgs</exec_depend>
   <exec_depend>python3-numpy</exec_depend>
   <exec_depend>python3-scipy</exec_depend>
   <exec_depend>python3-yaml</exec_depend>

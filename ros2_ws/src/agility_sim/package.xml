@@ -3,16 +3,10 @@
 <package format="3">
   <name>agility_sim</name>
   <version>0.1.0</version>
-  <description>ROS-free 3-DOF point-mass flight-dynamics core (atmosphere, aircraft data, equations of motion, maneuvers) and its thin rclpy nodes.</description>
+  <description>ROS-free 3-DOF point-mass flight-dynamics core (atmosphere, aircraft data, equations of motion, maneuvers, the maneuver card).</description>
   <maintainer email="agility@example.org">agility maintainers</maintainer>
   <license>Apache-2.0</license>
 
-    <depend>agility_msgs</depend>
-  <exec_depend>rclpy</exec_depend>
-  <exec_depend>std_msgs</exec_depend>
-  <exec_depend>rosgraph_msgs</exec_depend>
-  <exec_depend>geometry_msgs</exec_depend>
-  <exec_depend>nav_msgs</exec_depend>
   <exec_depend>python3-numpy</exec_depend>
   <exec_depend>python3-scipy</exec_depend>
   <exec_depend>python3-yaml</exec_depend>

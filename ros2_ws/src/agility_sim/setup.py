@@ -19,13 +19,7 @@ setup(
     maintainer='agility maintainers',
     maintainer_email='agility@example.org',
     description=('ROS-free 3-DOF point-mass flight-dynamics core (atmosphere, aircraft data, '
-                 'equations of motion, maneuvers) and its thin rclpy nodes.'),
+                 'equations of motion, maneuvers, the maneuver card).'),
     license='Apache-2.0',
     tests_require=['pytest'],
-    entry_points={
-        'console_scripts': [
-            'flight_dynamics = agility_sim.nodes.flight_dynamics:main',
-            'maneuver_script = agility_sim.nodes.maneuver_script:main',
-        ],
-    },
 )

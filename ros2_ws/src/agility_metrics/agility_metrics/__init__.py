@@ -1,4 +1,4 @@
-"""agility_metrics: agility-metric functions, data reduction, studies, nodes and the CLI.
+"""agility_metrics: agility-metric functions, bag I/O and offline analysis (ROS-free).
 
 The metric functions (``agility_metrics.metrics``) import neither ROS nor the simulator:
 they work on time histories (dicts of SI numpy arrays) from any source. Model-based

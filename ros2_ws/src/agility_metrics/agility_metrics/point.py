@@ -17,7 +17,7 @@ from agility_sim import aerodynamics, propulsion
 from agility_sim.aircraft import Aircraft
 from agility_sim.atmosphere import atmosphere, calibrated_airspeed
 
-from agility_metrics import em
+from agility_metrics.metrics import em
 
 _BISECTIONS = 50
 

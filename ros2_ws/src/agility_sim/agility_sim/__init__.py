@@ -1,6 +1,6 @@
-"""agility_sim: ROS-free 3-DOF point-mass flight-dynamics core and its thin rclpy nodes.
+"""agility_sim: ROS-free 3-DOF point-mass flight-dynamics core.
 
-The core modules (everything except ``agility_sim.nodes``) import no ROS code.
+No module here imports ROS code; the rclpy nodes over it live in ``agility_graph``.
 """
 
 __version__ = "0.1.0"

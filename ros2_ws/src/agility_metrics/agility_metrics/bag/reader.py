@@ -233,7 +233,7 @@ def read_run(bag: Bag) -> list[ManeuverRecord]:
     arrays: dict[int, dict[str, list]] = {}
     for a in bag.decoded("/agility/metrics"):
         arrays.setdefault(int(a.maneuver_index), {})[a.node] = list(a.metrics)
-    from agility_sim.nodes.convert import as_flown, final_step
+    from agility_graph.convert import as_flown, final_step
 
     records = []
     for i in sorted(set(states) | set(events)):

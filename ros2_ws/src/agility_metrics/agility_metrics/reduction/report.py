@@ -38,7 +38,7 @@ code{background:#f4f4f4}"""
 
 
 def _jsonable(obj):
-    from agility_metrics.cli.common import to_jsonable
+    from agility_graph.cli.common import to_jsonable
 
     return to_jsonable(obj)
 

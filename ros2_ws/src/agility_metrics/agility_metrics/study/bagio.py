@@ -2,7 +2,7 @@
 
 A headless run is written as the graph's recorder would write it: ``/agility/state``
 (AircraftState, one per step), ``/agility/event`` (ManeuverEvent) and ``/agility/run_info``
-(std_msgs/String, JSON: the graph's run description, agility_sim.nodes.card.run_info), with
+(std_msgs/String, JSON: the graph's run description, agility_sim.card.run_info), with
 that description also in metadata.yaml's custom_data (``agility.run_info``) and the study's
 own (``agility.study``: the run id, its variation and spec). Graph runs get the same
 ``agility.study`` entry added to their metadata.yaml once the recorder has closed the bag.
@@ -43,8 +43,8 @@ def study_info(rec) -> dict:
 
 
 def graph_run_info(rec, aircraft) -> dict:
-    """The run description in the graph's own format (agility_sim.nodes.card.run_info)."""
-    from agility_sim.nodes.card import CardEntry, run_info
+    """The run description in the graph's own format (agility_sim.card.run_info)."""
+    from agility_sim.card import CardEntry, run_info
 
     entry = CardEntry(rec.spec.maneuver, rec.spec.mach, rec.spec.altitude_ft,
                       dict(rec.spec.params))

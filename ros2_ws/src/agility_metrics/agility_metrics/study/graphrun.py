@@ -1,4 +1,4 @@
-"""One study run through the node graph (agility_metrics.graph.launcher), recorded to a bag.
+"""One study run through the node graph (agility_graph.launcher), recorded to a bag.
 
 The launcher starts the graph's processes in this process's ROS domain (the driver gives
 every worker its own), flies the run's one-maneuver card, records ``<run>/bag`` and stops
@@ -23,10 +23,10 @@ def fly_spec(spec: RunSpec, aircraft_name: str, bags: Path, dt_s: float = 0.01,
              families: tuple[str, ...] | None = None) -> RunRecord:
     """Fly ``spec`` through the graph; the run's record (status failed if the graph was not
     healthy or the maneuver produced no data)."""
+    from agility_graph.launcher import METRIC_FAMILIES, run_card
     from agility_sim.aircraft import load_aircraft
-    from agility_sim.nodes.card import CardEntry
+    from agility_sim.card import CardEntry
 
-    from agility_metrics.graph.launcher import METRIC_FAMILIES, run_card
     from agility_metrics.study import bagio
     from agility_metrics.study.driver import record_of
     from agility_metrics.study.headless import Flown

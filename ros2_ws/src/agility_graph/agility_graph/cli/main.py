@@ -1,0 +1,40 @@
+"""Entry point of the ``agility`` command line; subcommands live in ``*_cmd`` modules."""
+
+from __future__ import annotations
+
+import importlib
+import pkgutil
+import sys
+
+from agility_graph.cli.common import OneLineParser, run_guarded
+
+DESCRIPTION = """agility: a workbench for fighter-aircraft agility metrics (Fox, AFIT 1991).
+
+Fly the thesis's maneuvers on a 3-DOF point-mass model, through a ROS 2 node graph or
+headless; compute Herbst, Eidetics, Kalviste, Dorn, McAtee and energy-maneuverability
+metrics live and offline; record runs to MCAP bags and reduce them."""
+
+
+def build_parser() -> OneLineParser:
+    parser = OneLineParser(prog="agility", description=DESCRIPTION,
+                           formatter_class=__import__("argparse").RawDescriptionHelpFormatter)
+    sub = parser.add_subparsers(dest="command", metavar="COMMAND", parser_class=OneLineParser)
+    import agility_graph.cli as pkg
+
+    modules = sorted(m.name for m in pkgutil.iter_modules(pkg.__path__) if m.name.endswith("_cmd"))
+    for name in modules:
+        importlib.import_module(f"agility_graph.cli.{name}").register(sub)
+    return parser
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    if not getattr(args, "func", None):
+        parser.print_help()
+        return 0
+    return run_guarded(args.func, args)
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,64 @@
+"""``agility replay BAG``: replay a recorded run through the player and the metric nodes,
+and print the recomputed metrics (the same ``metrics`` object as ``fly --json``)."""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+from agility_graph.cli.common import fail, print_json
+
+
+def register(sub) -> None:
+    p = sub.add_parser("replay", help="replay a bag through the node graph; recompute metrics",
+                       description="Replay a rosbag2 bag of a graph run on the same topics "
+                                   "(player node) and recompute its metrics live with the "
+                                   "metric nodes.")
+    p.add_argument("bag", help="bag directory (metadata.yaml + .mcap) or .mcap file")
+    p.add_argument("--rate", type=float, default=0.0,
+                   help="timing: 1 = as recorded, 2 = twice as fast, 0 = as fast as the "
+                        "subscribers take it (default 0)")
+    p.add_argument("--recover", action="store_true",
+                   help="read a truncated bag (recorder killed) up to its last complete chunk")
+    p.add_argument("--json", action="store_true", help="print the outcome as JSON")
+    p.set_defaults(func=run)
+
+
+def run(args) -> int:
+    from agility_metrics.bag.reader import open_bag, read_run
+
+    from agility_graph.launcher import LaunchError, replay, report_problems, run_summaries
+
+    if not (math.isfinite(args.rate) and 0.0 <= args.rate <= 1000.0):
+        fail(f"--rate={args.rate!r} is out of range; allowed: 0 (as fast as possible) .. 1000")
+    bag = Path(args.bag)
+    b = open_bag(bag, recover=args.recover)  # BagError: one line, exit 2
+    records = read_run(b)
+    if not b.run_info() or "maneuvers" not in b.run_info():
+        fail(f"{bag}: no run description (/agility/run_info): not a bag of an agility run")
+    if not any(r.end_step >= 0 for r in records):
+        fail(f"{bag}: no complete maneuver in the bag")
+    if not args.json:
+        n = sum(1 for r in records if r.end_step >= 0)
+        print(f"replaying {bag} ({n} maneuver(s), rate {args.rate:g}"
+              f"{', recovered' if b.recovered else ''})", flush=True)
+    from agility_graph.launcher import _print_metrics_line
+
+    try:
+        result = replay(bag, rate=args.rate, recover=args.recover, quiet=bool(args.json),
+                        on_metrics=None if args.json else _print_metrics_line)
+    except LaunchError as exc:
+        fail(str(exc))
+    report_problems(result)
+    if result.interrupted:
+        return 130
+    summaries = run_summaries(b, result)
+    summaries = [s for s in summaries if s["maneuver_index"] in result.arrays]
+    if args.json:
+        print_json(summaries[0] if len(summaries) == 1 else {"maneuvers": summaries})
+    else:
+        from agility_graph.cli.fly_cmd import print_summary
+
+        for s in summaries:
+            print_summary(s)
+    return 0 if result.ok else 1

@@ -1,0 +1,95 @@
+"""``maneuver_script``: the pilot. Flies the card's maneuvers (the core's ManeuverRunner, the
+same one the headless run uses) against the state stream, and publishes PilotCommand and
+ManeuverEvent.
+
+For each AircraftState of step k it runs the runner's update on the state's outputs and
+publishes the command for step k, then the events; when the maneuver ends (END or ABORT) it
+publishes no command, and the flight-dynamics node moves on to the next maneuver.
+
+Parameters: maneuvers (card entries, JSON), dt_s, and the handshake parameters.
+"""
+
+from __future__ import annotations
+
+from agility_msgs.msg import AircraftState, ManeuverEvent
+from agility_sim.card import decode_entry
+from agility_sim.maneuvers.runner import EVENT_ABORT, Event, ManeuverRunner
+
+from agility_graph.convert import (
+    command_msg,
+    event_msg,
+    outputs_from_msg,
+    seconds_to_ns,
+    time_to_ns,
+)
+from agility_graph.graph_node import GraphNode, run_node
+from agility_graph.nodes.flight_dynamics import DEFAULT_CARD
+from agility_graph.qos import COMMAND, EVENT, STATE
+
+
+class ManeuverScript(GraphNode):
+    """Turns the state stream into commands and events, one maneuver of the card at a time."""
+
+    def __init__(self) -> None:
+        super().__init__("maneuver_script")
+        self.card = [decode_entry(s) for s in self.param("maneuvers", DEFAULT_CARD)]
+        self.maneuvers = [e.build() for e in self.card]
+        self.dt_s = float(self.param("dt_s", 0.01))
+        self.cmd_pub = self.pub(COMMAND)
+        self.event_pub = self.pub(EVENT)
+        self.sub(STATE, self.on_state)
+        self.index = -1
+        self.runner: ManeuverRunner | None = None
+        self.done = True
+        self.last_step = -1
+        self.enable_sim_time()
+
+    def publish_events(self, events: list[Event], offset_ns: int) -> None:
+        for e in events:
+            self.event_pub.publish(event_msg(e, self.index, offset_ns + seconds_to_ns(e.time_s)))
+
+    def on_state(self, msg: AircraftState) -> None:
+        i, k = int(msg.maneuver_index), int(msg.step)
+        offset_ns = time_to_ns(msg.header.stamp) - seconds_to_ns(msg.time_s)
+        out = outputs_from_msg(msg)
+        if i != self.index:
+            if i >= len(self.maneuvers):
+                self.get_logger().error(f"state for maneuver {i}: the card has "
+                                        f"{len(self.maneuvers)}")
+                return
+            self.index = i
+            man = self.maneuvers[i]
+            self.runner = ManeuverRunner(man, self.dt_s)
+            self.last_step = -1
+            self.done = False
+            start = self.runner.start(out)
+            if k != 0:  # joined mid-maneuver (restarted): the pilot cannot resume it
+                self.get_logger().error(f"maneuver {i} is at step {k}: aborting it")
+                self.done = True
+                self.publish_events([Event(k, float(msg.time_s), 0, man.name,
+                                           man.segments[0].name, EVENT_ABORT,
+                                           "maneuver script restarted mid-maneuver")],
+                                    offset_ns)
+                return
+            self.publish_events(start, offset_ns)
+        if self.done or k <= self.last_step:
+            return
+        self.last_step = k
+        cmd, events = self.runner.update(out)
+        if bool(self.runner.done):
+            self.done = True
+        else:  # the command first: it is on the lockstep's critical path
+            self.cmd_pub.publish(command_msg(cmd, i, k, time_to_ns(msg.header.stamp)))
+        self.publish_events(events, offset_ns)
+        if self.done:
+            ends = [e for e in events if e.event in (ManeuverEvent.END, ManeuverEvent.ABORT)]
+            self.get_logger().info(f"maneuver {i} ({self.runner.maneuver.name}) ended at step "
+                                   f"{k}: {ends[-1].reason if ends else ''}")
+
+
+def main(args: list[str] | None = None) -> int:
+    return run_node(ManeuverScript, args)
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
