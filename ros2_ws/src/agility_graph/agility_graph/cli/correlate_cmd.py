@@ -19,13 +19,16 @@ def register(sub) -> None:
     p.add_argument("bagdir", help="directory of run records/bags (agility study --bags)")
     p.add_argument("--out", required=True, metavar="DIR", help="output directory")
     p.add_argument("--no-charts", action="store_true", help="skip the PNG charts")
+    p.add_argument("--json", action="store_true",
+                   help="print the comparison (signs three ways, magnitudes within +-25 %% "
+                        "and +-50 %% per table and metric family, baselines) as JSON")
     p.add_argument("--recorded-metrics", action="store_true",
                    help="use the metrics recorded at run time instead of re-reducing")
     p.set_defaults(func=run)
 
 
 def correlate(bags: Path, out: Path, charts: bool = True, reduce: bool = True,
-              ids: set[str] | None = None):
+              ids: set[str] | None = None, as_json: bool = False):
     """Read, reduce and report; prints the headline numbers. Returns the Summary."""
     from agility_metrics.study.reduce import load_results
     from agility_metrics.study.report import build_report
@@ -40,9 +43,19 @@ def correlate(bags: Path, out: Path, charts: bool = True, reduce: bool = True,
     except OSError as exc:
         raise AgilityError(f"{out}: cannot create: {exc.strerror}") from None
     s = build_report(res, out, charts=charts)
+    if as_json:
+        import json
+
+        print(json.dumps(s.to_json(), indent=1, default=str))
+        return s
+    p, nd = s.slopes["printed"]["all"], s.slopes["printed"]["without_duplicates"]
     print(f"runs: {s.runs} ({len(s.failed)} failed)")
     print(f"slope signs agree (Tables 3-6): {s.sign_agree}/{s.sign_cells} = "
           f"{100 * s.sign_fraction:.0f} % (target 80 %)")
+    print(f"slope signs, strict: {p['sign_strict']}/{p['cells']}; dead band without Table 6's "
+          f"duplicates: {nd['sign_band']}/{nd['cells']}")
+    print(f"slope magnitudes: {p['within_25']}/{p['nontrivial']} within 25 %, "
+          f"{p['within_50']}/{p['nontrivial']} within 50 % (goal 85 % within 25 %)")
     print(f"baseline trajectory outputs within 10 %: {s.baseline_within}/{s.baseline_cells}")
     print(f"report: {out / 'report.md'}")
     return s
@@ -52,5 +65,6 @@ def run(args) -> int:
     bags = Path(args.bagdir)
     if not bags.is_dir():
         raise AgilityError(f"{bags}: not a directory")
-    correlate(bags, Path(args.out), charts=not args.no_charts, reduce=not args.recorded_metrics)
+    correlate(bags, Path(args.out), charts=not args.no_charts, reduce=not args.recorded_metrics,
+              as_json=args.json)
     return 0

@@ -104,3 +104,22 @@ def _table13(aircraft, h, kw) -> dict[str, dict]:
             "eidetics_torsional_max": _e(sweep.value_rad_s2[k], "rad/s^2", src,
                                          "maximum over M 0.30-0.90"),
             "ta_max_mach": _e(TA_SWEEP_MACH[k], "-", src)}
+
+
+def ta_maximum(aircraft, altitude_m: float, capture_times_s=None,
+               **design) -> tuple[float, float, float]:
+    """(Mach, TA [rad/s^2], load factor) of the TA maximum over :data:`TA_SWEEP_MACH`.
+
+    ``capture_times_s`` replaces the values of the aircraft's roll-capture table (same load
+    factors) to show how the maximum moves with the capture time near 10 g (Table 13).
+    """
+    from agility_metrics import point_metrics as pm
+
+    sweep = pm.torsional_agility_point(aircraft, np.full_like(TA_SWEEP_MACH, altitude_m),
+                                       TA_SWEEP_MACH, **design)
+    ta = sweep.value_rad_s2
+    if capture_times_s is not None:
+        t = np.interp(sweep.load_factor, aircraft.roll_capture_time_90_s.x, capture_times_s)
+        ta = sweep.turn_rate_rad_s / t
+    k = int(np.nanargmax(ta))
+    return float(TA_SWEEP_MACH[k]), float(ta[k]), float(sweep.load_factor[k])

@@ -14,6 +14,8 @@ import math
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from agility_metrics.study import compare
+from agility_metrics.study.causes import cause_of
 from agility_metrics.study.correlate import Bar, Figure, figure_bars, figures
 from agility_metrics.study.fit import Fit, fit_series, signs_agree
 from agility_metrics.study.layout import SlopeKey, slope_tables, thesis_series
@@ -23,6 +25,7 @@ from agility_metrics.study.tables import (
     SLOPE_TABLES,
     decimals_of,
     diff_pct,
+    part_diffs,
     write_ours_layout,
     write_slope_table,
     write_value_table,
@@ -33,6 +36,7 @@ from agility_metrics.study.thesis_tables import (
     LEVELS_DESIGN_PCT,
     SLOPE_TABLE_OF_TRAJECTORY,
     TABLES,
+    reconstructions,
     thesis_table,
 )
 
@@ -110,6 +114,13 @@ class Summary:
     failed: list[str] = field(default_factory=list)
     missing_slopes: int = 0
     thesis_inconsistent: list[dict] = field(default_factory=list)
+    #: signs (strict, dead band) and magnitudes (+-25 %, +-50 %) per view (study.compare)
+    slopes: dict = field(default_factory=dict)
+    #: non-trivial slopes outside +-50 % of the thesis's, with their stated cause
+    far_slopes: list[dict] = field(default_factory=list)
+    #: composite cells (Table 13 TR/M, TA/M; Tables 14-16 M_end/M_corner V/Vc), by part
+    composite: list[dict] = field(default_factory=list)
+    reconstructed_cells: list[dict] = field(default_factory=list)
 
     @property
     def sign_fraction(self) -> float:
@@ -124,7 +135,24 @@ class Summary:
                 "baseline_tolerance": BASELINE_TOLERANCE, "baselines": self.baseline_rows,
                 "runs": self.runs, "failed": self.failed,
                 "missing_slopes": self.missing_slopes,
-                "thesis_inconsistent": self.thesis_inconsistent}
+                "thesis_inconsistent": self.thesis_inconsistent,
+                "slopes": self.slopes, "far_slopes": self.far_slopes,
+                "composite": self.composite, "reconstructed_cells": self.reconstructed_cells}
+
+
+#: what the Mach of Table 13's TA maximum shows (tests/test_study_compare.py computes it)
+TA_MAX_MACH_NOTE = (
+    "Table 13's M_max (the Mach of the TA maximum) is 7.3 % high in every cell (ours at the "
+    "corner, M 0.639; the thesis's 0.5958, where the available load factor is 8.68 g). "
+    "The roll-capture time explains it: along the lift limit TA = psi'/t_c90(n) is nearly "
+    "flat between 8.68 and 10 g, so the maximum sits at one end or the other depending on "
+    "t_c90(10 g). The thesis's own cells imply 6.35 s at 8.68 g and 6.85 s at 10 g at "
+    "M 0.64 (Table 13's corner TA), but 6.74 s at 10 g at M 0.8 (Table 12): its capture "
+    "time depends on Mach as well as load factor. The F-99A's table is in load factor "
+    "only and takes 6.80 s at 10 g; with 6.85 s the maximum moves to M 0.596 (TA_max and "
+    "the corner TA then within 0.2 % of the thesis's) but Table 12's M 0.8 cell moves from "
+    "-1.1 % to -1.9 %. A capture time in (n, M) would carry both; the aircraft file's "
+    "roll-capture table has no Mach axis, so the model is left as it is.")
 
 
 # ---- slopes and correlation ------------------------------------------------------------
@@ -214,6 +242,25 @@ def compare_signs(ours: dict[SlopeKey, Fit], s: Summary) -> None:
         s.sign_by_section[section] = (tot + 1, ok + int(a))
 
 
+def compare_magnitudes(ours: dict[SlopeKey, Fit], s: Summary) -> None:
+    """Signs three ways and magnitudes in both views; the far slopes with their causes."""
+    s.slopes = compare.comparison(ours)
+    far: dict[tuple[int, str, str], dict] = {}
+    for view in ("printed", "reconstructed"):
+        for c in compare.outside(compare.slope_cells(ours, view)):
+            k = (c.table, c.key, c.column)
+            if k in far:
+                far[k]["views"].append(view)
+                continue
+            cause = cause_of(*k)
+            far[k] = {"table": c.table, "key": c.key, "column": c.column,
+                      "family": c.family, "thesis": c.thesis, "ours": c.ours,
+                      "ratio": c.ratio, "duplicate": c.duplicate, "views": [view],
+                      "cause_kind": cause.kind if cause else None,
+                      "cause": cause.text if cause else None}
+    s.far_slopes = list(far.values())
+
+
 def compare_baselines(res: ResultSet, s: Summary) -> None:
     for n, variation in BASELINES:
         t = thesis_table(n)
@@ -230,6 +277,57 @@ def compare_baselines(res: ResultSet, s: Summary) -> None:
                                     "label": r.label, "thesis": th, "thesis_text": text,
                                     "ours": ours, "format": f".{decimals_of(text) + 1}f",
                                     "diff_pct": d, "within": ok})
+
+
+#: the parts of each composite row, as the thesis prints them
+COMPOSITE_PARTS = {"classic_turn_rate_corner": ("TR", "M_corner"),
+                   "eidetics_torsional_corner": ("TA", "M_corner"),
+                   "eidetics_torsional_max": ("TA_max", "M_max"),
+                   "kalviste_v_vc": ("M_end", "M_corner", "V/Vc")}
+
+
+def compare_composite(res: ResultSet, s: Summary) -> None:
+    """Every part of every composite cell against the thesis's: per (table, row, part) the
+    count, mean, smallest and largest difference in %."""
+    acc: dict[tuple[int, str, int], list[float]] = {}
+    for n, t in sorted(TABLES.items()):
+        if n in SLOPE_TABLES:
+            continue
+        for b in t.blocks:
+            for r in b.rows:
+                for lv, th in zip(b.levels_pct, r.parts, strict=True):
+                    if not th:
+                        continue
+                    d = part_diffs(res.parts(n, r.key, b.variation, lv), th)
+                    for i, x in enumerate(d):
+                        acc.setdefault((n, r.key, i), [])
+                        if x is not None:
+                            acc[(n, r.key, i)].append(x)
+    s.composite = []
+    for (n, key, i), ds in acc.items():
+        names = COMPOSITE_PARTS.get(key, ())
+        s.composite.append({"table": n, "key": key, "part": i,
+                            "name": names[i] if i < len(names) else str(i), "cells": len(ds),
+                            "mean_diff_pct": sum(ds) / len(ds) if ds else None,
+                            "min_diff_pct": min(ds) if ds else None,
+                            "max_diff_pct": max(ds) if ds else None})
+
+
+def compare_reconstructed(res: ResultSet, s: Summary) -> None:
+    """Our value of each reconstructed cell against the printed and the reconstructed one."""
+    s.reconstructed_cells = []
+    for rc in reconstructions():
+        t = TABLES[rc.table]
+        ours = None
+        if rc.table not in SLOPE_TABLES:
+            b, _ = t.row(rc.key, rc.variation)
+            ours = res.value(rc.table, rc.key, rc.variation, float(rc.column))
+            ours = None if ours is None else ours / b.scale
+        s.reconstructed_cells.append({
+            "table": rc.table, "key": rc.key, "variation": rc.variation, "column": rc.column,
+            "printed": rc.printed_text, "reconstructed": rc.value, "evidence": rc.evidence,
+            "ours": ours, "diff_printed_pct": diff_pct(ours, rc.printed),
+            "diff_reconstructed_pct": diff_pct(ours, rc.value)})
 
 
 def thesis_consistency() -> list[dict]:
@@ -311,12 +409,107 @@ def build_report(res: ResultSet, out: str | Path, charts: bool = True) -> Summar
     s = Summary(runs=len(res.records), failed=[f"{r.spec.run_id}: {r.reason}"
                                                for r in res.failed()])
     compare_signs(ours, s)
+    compare_magnitudes(ours, s)
     compare_baselines(res, s)
+    compare_composite(res, s)
+    compare_reconstructed(res, s)
+    for r in s.reconstructed_cells:  # slope cells: ours from the fits
+        if r["table"] in SLOPE_TABLES:
+            f = ours.get((r["table"], r["key"], r["column"]))
+            r["ours"] = None if f is None else f.slope
+            r["diff_printed_pct"] = diff_pct(r["ours"], thesis_slope_value(
+                r["table"], r["key"], r["column"]))
+            r["diff_reconstructed_pct"] = diff_pct(r["ours"], r["reconstructed"])
     s.thesis_inconsistent = thesis_consistency()
     write_correlation(figure_pairs(ours), out, charts)
     (out / "summary.json").write_text(json.dumps(s.to_json(), indent=1, default=str))
     (out / "report.md").write_text(report_markdown(res, s))
     return s
+
+
+def _pct(t: dict, name: str) -> str:
+    f = t[f"{name}_fraction"]
+    den = t["nontrivial"] if name.startswith("within") else t["cells"]
+    return f"{t[name]}/{den} ({100 * f:.0f} %)" if den else "—"
+
+
+def _magnitude_targets(s: Summary) -> list[str]:
+    if not s.slopes:
+        return []
+    p, r = s.slopes["printed"]["all"], s.slopes["reconstructed"]["all"]
+    nd = s.slopes["printed"]["without_duplicates"]
+    ok = p["within_25_fraction"] >= compare.MAGNITUDE_TARGET
+    return [f"- Slope magnitudes: **{_pct(p, 'within_25')} within ±25 %**, {_pct(p, 'within_50')}"
+            f" within ±50 % (goal >= {100 * compare.MAGNITUDE_TARGET:.0f} % within ±25 %: "
+            f"{'met' if ok else 'NOT met'}); against the reconstructed thesis "
+            f"{_pct(r, 'within_25')} and {_pct(r, 'within_50')}.",
+            f"- Slope signs three ways: strict {_pct(p, 'sign_strict')}, 0.02 dead band "
+            f"{_pct(p, 'sign_band')}, dead band without Table 6's duplicated cells "
+            f"{_pct(nd, 'sign_band')}."]
+
+
+def magnitude_markdown(s: Summary) -> list[str]:
+    """The sign (strict, dead band) and magnitude (+-25 %, +-50 %) counts, and the far
+    slopes with their causes."""
+    if not s.slopes:
+        return []
+    head = ["| | Signs, strict | Signs, 0.02 dead band | Within ±25 % | Within ±50 % |",
+            "|---|---|---|---|---|"]
+
+    def row(name: str, t: dict) -> str:
+        return (f"| {name} | {_pct(t, 'sign_strict')} | {_pct(t, 'sign_band')} | "
+                f"{_pct(t, 'within_25')} | {_pct(t, 'within_50')} |")
+
+    p, r = s.slopes["printed"], s.slopes["reconstructed"]
+    lines = ["", "## Slopes by magnitude (Tables 3-6)", "",
+             f"Magnitudes over the non-trivial thesis slopes (|a| >= {compare.ZERO_SLOPE}); "
+             f"goal: {100 * compare.MAGNITUDE_TARGET:.0f} % within ±25 %. 'Reconstructed': "
+             "against the thesis with its misprinted or lost cells reconstructed (below); "
+             "'without duplicates': Table 6's trajectory-3 cells that repeat another column "
+             "counted once.", "", *head,
+             row("all, printed", p["all"]),
+             row("without duplicates, printed", p["without_duplicates"]),
+             row("all, reconstructed", r["all"]),
+             row("without duplicates, reconstructed", r["without_duplicates"]),
+             "", "By table and by metric family (against the thesis as printed):", "", *head]
+    lines += [row(f"Table {n}", t) for n, t in p["by_table"].items()]
+    lines += [row(f"{f} rows", t) for f, t in p["by_family"].items() if t["cells"]]
+    lines += ["", f"Slopes outside ±50 % of the thesis's ({len(s.far_slopes)}), each with its "
+              "cause (model: data the thesis does not give; thesis: its own tables disagree; "
+              "ours: a choice or limitation of this reproduction):", "",
+              "| Table | Row | Column | Thesis | Ours | Ours / thesis | Cause |",
+              "|---|---|---|---|---|---|---|"]
+    for f in s.far_slopes:
+        views = "" if len(f["views"]) == 2 else f" ({f['views'][0]} only)"
+        cause = f"{f['cause_kind']}: {f['cause']}" if f["cause"] else "**not explained**"
+        lines.append(f"| {f['table']} | {f['key']} | {f['column']}{views} | {f['thesis']} | "
+                     f"{_fmt(f['ours'], '.3f')} | {_fmt(f['ratio'], '.2f')} | {cause} |")
+    return lines
+
+
+def composite_markdown(s: Summary) -> list[str]:
+    """Composite cells part by part, and the reconstructed cells against both values."""
+    lines = []
+    if s.composite:
+        lines += ["", "## Composite cells, every part", "",
+                  "| Table | Row | Part | Cells | Mean Δ % | Range Δ % |",
+                  "|---|---|---|---|---|---|"]
+        for c in s.composite:
+            lines.append(f"| {c['table']} | {c['key']} | {c['name']} | {c['cells']} | "
+                         f"{_fmt(c['mean_diff_pct'], '+.1f')} | "
+                         f"{_fmt(c['min_diff_pct'], '+.1f')} to "
+                         f"{_fmt(c['max_diff_pct'], '+.1f')} |")
+        lines += ["", TA_MAX_MACH_NOTE]
+    if s.reconstructed_cells:
+        lines += ["", "## Reconstructed thesis cells, ours against both values", "",
+                  "| Table | Cell | Printed | Reconstructed | Ours | Δ % printed | "
+                  "Δ % reconstructed | Evidence |", "|---|---|---|---|---|---|---|---|"]
+        for r in s.reconstructed_cells:
+            where = " / ".join(x for x in (r["key"], r["variation"], r["column"]) if x)
+            lines.append(f"| {r['table']} | {where} | {r['printed']} | {r['reconstructed']:g} | "
+                         f"{_fmt(r['ours'], '.4g')} | {_fmt(r['diff_printed_pct'])} | "
+                         f"{_fmt(r['diff_reconstructed_pct'])} | {r['evidence']} |")
+    return lines
 
 
 def report_markdown(res: ResultSet, s: Summary) -> str:
@@ -330,6 +523,7 @@ def report_markdown(res: ResultSet, s: Summary) -> str:
              f"{100 * s.sign_fraction:.0f} %** (target >= {100 * SIGN_TARGET:.0f} %: "
              f"{'met' if ok_sign else 'NOT met'}). Slopes we could not compute: "
              f"{s.missing_slopes}.",
+             *_magnitude_targets(s),
              f"- Baseline trajectory outputs within {100 * BASELINE_TOLERANCE:.0f} %: "
              f"**{s.baseline_within}/{s.baseline_cells}**.", "",
              "| Table | Slopes compared | Signs agree |", "|---|---|---|"]
@@ -337,6 +531,8 @@ def report_markdown(res: ResultSet, s: Summary) -> str:
         lines.append(f"| {n} | {tot} | {ok} ({100 * ok / tot:.0f} %) |")
     for sec, (tot, ok) in sorted(s.sign_by_section.items()):
         lines.append(f"| {sec} rows | {tot} | {ok} ({100 * ok / tot:.0f} %) |")
+    lines += magnitude_markdown(s)
+    lines += composite_markdown(s)
     lines += ["", "## Baseline trajectory outputs", "",
               "| Table | Study | Output | Thesis | Ours | Δ % | within 10 % |",
               "|---|---|---|---|---|---|---|"]

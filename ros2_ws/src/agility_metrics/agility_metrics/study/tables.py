@@ -52,6 +52,15 @@ def diff_pct(ours: float | None, thesis: float | None) -> float | None:
     return 100.0 * (ours / thesis - 1.0)
 
 
+def part_diffs(ours: tuple[float, ...] | None,
+               thesis: tuple[float, ...] | None) -> list[float | None]:
+    """The % difference of each part of a composite cell (None where one is missing)."""
+    if not thesis:
+        return []
+    ours = ours or (None,) * len(thesis)
+    return [diff_pct(o, t) for o, t in zip(ours, thesis, strict=True)]
+
+
 # ---- value tables (2, 7-33) ------------------------------------------------------------
 def our_cells(res: ResultSet, t: ThesisTable, b: Block, r: Row) -> list[tuple[float | None, str]]:
     """Our (value in printed units, printed text) of each cell of a thesis row."""
@@ -81,10 +90,32 @@ def _value_sections(res: ResultSet, t: ThesisTable):
         for r in b.rows:
             ours = our_cells(res, t, b, r)
             diffs = [fmt(diff_pct(o[0], th), 1) for o, th in zip(ours, r.values, strict=True)]
+            if any(p is not None for p in r.parts):
+                # a composite cell: every part compared (e.g. Table 13's TR and its Mach)
+                metric, variation = (b.metric, r.key) if b.metric else (r.key, b.variation)
+                diffs = ["/".join(fmt(d, 1) for d in part_diffs(
+                    res.parts(t.number, metric, variation, lv), th))
+                    for lv, th in zip(b.levels_pct, r.parts, strict=True)]
+            th_txt = [thesis_text(c) for c in r.cells]
+            for k, rv in enumerate(r.reconstructed):
+                if rv is not None:  # a reconstructed cell: printed, reconstructed; both diffs
+                    th_txt[k] += f" (reconstructed {rv:g})"
+                    diffs[k] += f" ({fmt(diff_pct(ours[k][0], rv), 1)})"
             label = f"{r.label}" + (f" [{r.units}]" if r.units and r.units not in r.label else "")
-            rows.append((label, [o[1] for o in ours], [thesis_text(c) for c in r.cells], diffs,
-                         ours, r))
+            rows.append((label, [o[1] for o in ours], th_txt, diffs, ours, r))
         yield b, rows
+
+
+def _notes_md(t: ThesisTable) -> list[str]:
+    """The table's notes, reconstructed cells (with their evidence) and duplicated cells."""
+    md = [f"> Thesis note: {n}" for n in t.notes]
+    for rc in t.reconstructions:
+        where = f"{rc.key} / {rc.variation + ' / ' if rc.variation else ''}{rc.column}"
+        md.append(f"> Reconstructed cell {where}: printed {rc.printed_text}, reconstructed "
+                  f"{rc.value:g}. Evidence: {rc.evidence}")
+    for d in t.duplicates:
+        md.append(f"> Duplicated cell {d.key} / {d.column} (repeats {d.of}): {d.reason}")
+    return md
 
 
 def _write_md_csv(out_dir: Path, number: int, md: list[str], header: list[str],
@@ -104,8 +135,7 @@ def _write_md_csv(out_dir: Path, number: int, md: list[str], header: list[str],
 def write_value_table(res: ResultSet, t: ThesisTable, out_dir: Path) -> tuple[Path, Path]:
     """table_NN.md (ours | thesis | Δ%) and table_NN.csv (long format) for a value table."""
     md = [f"# Table {t.number}. {t.title}", "", f"{t.condition}", ""]
-    for n in t.notes:
-        md.append(f"> Thesis note: {n}")
+    md += _notes_md(t)
     csv_rows = []
     for b, rows in _value_sections(res, t):
         header = ["Metric", *b.column_labels]
@@ -120,12 +150,19 @@ def write_value_table(res: ResultSet, t: ThesisTable, out_dir: Path) -> tuple[Pa
             for lv, ot, tt, (ov, _), tv in zip(b.levels_pct, o_txt, th_txt, ours, r.values,
                                                strict=True):
                 d = diff_pct(ov, tv)
+                k = b.levels_pct.index(lv)
+                pd = part_diffs(res.parts(t.number, metric, variation, lv), r.parts[k]) \
+                    if r.parts[k] else []
                 csv_rows.append([t.number, b.header, lab, metric, variation, lv, tt,
                                  "" if tv is None else tv, ot, "" if ov is None else ov,
-                                 "" if d is None else round(d, 3)])
+                                 "" if d is None else round(d, 3),
+                                 " ".join("" if x is None else f"{x:.3f}" for x in pd),
+                                 "" if r.value_in("reconstructed")[k] == tv
+                                 else r.value_in("reconstructed")[k]])
     return _write_md_csv(out_dir, t.number, md,
                          ["table", "block", "row", "metric", "variation", "level_pct",
-                          "thesis_text", "thesis", "ours_text", "ours", "diff_pct"], csv_rows)
+                          "thesis_text", "thesis", "ours_text", "ours", "diff_pct",
+                          "diff_parts_pct", "thesis_reconstructed"], csv_rows)
 
 
 # ---- slope tables (3-6) ----------------------------------------------------------------
@@ -134,8 +171,7 @@ def write_slope_table(t: ThesisTable, ours: dict[SlopeKey, Fit], recomputed: dic
     """table_NN.md and .csv: our slope (R^2, residuals), the thesis's, and the thesis's
     recomputed from its own Appendix B, per cell."""
     md = [f"# Table {t.number}. {t.title}", ""]
-    for n in t.notes:
-        md.append(f"> Thesis note: {n}")
+    md += _notes_md(t)
     csv_rows = []
     for b in t.blocks:
         header = ["Row", *b.column_labels]
@@ -150,7 +186,9 @@ def write_slope_table(t: ThesisTable, ours: dict[SlopeKey, Fit], recomputed: dic
         for r in b.rows:
             rows_o.append([r.label, *(cell(r.key, c, v, ours)
                                       for c, v in zip(b.columns, r.values, strict=True))])
-            rows_t.append([r.label, *r.cells])
+            rows_t.append([r.label, *(c if rv is None else f"{c} (reconstructed {rv:g})"
+                                      for c, rv in zip(r.cells, r.reconstructed or
+                                                       (None,) * len(r.cells), strict=True))])
             signs = []
             for c, v in zip(b.columns, r.values, strict=True):
                 f = ours.get((t.number, r.key, c))
