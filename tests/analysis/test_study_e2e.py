@@ -94,6 +94,17 @@ def test_reduced_matrix_flies_records_and_reports(study, tmp_path):
     assert all(abs(float(r["diff_pct"])) < 2.0 for r in base)
     summary = json.loads((tmp_path / "summary.json").read_text())
     assert summary["sign_agree"] == s.sign_agree
+    # magnitudes beside the signs: trajectory 3's reduced matrix feeds Table 5
+    t5 = summary["slopes"]["printed"]["by_table"]["5"]
+    assert t5["nontrivial"] >= 30 and t5["within_50"] >= t5["within_25"] >= 0.6 * t5["nontrivial"]
+    assert all(f["cause"] for f in summary["far_slopes"] if f["table"] == 5)
+    md = (tmp_path / "report.md").read_text()
+    assert "## Slopes by magnitude" in md and "Within ±25 %" in md
+    # composite cells compared part by part: Table 14's M_end/M_corner V/Vc, all three
+    parts = {c["name"]: c for c in summary["composite"] if c["table"] == 14}
+    assert set(parts) == {"M_end", "M_corner", "V/Vc"}
+    assert parts["M_corner"]["cells"] >= 12 and abs(parts["M_corner"]["mean_diff_pct"]) < 0.5
+    assert abs(parts["M_end"]["mean_diff_pct"]) < 5.0
     assert (tmp_path / "report.md").read_text().startswith("# Study report")
     # metrics runs feed the Kalviste/Dorn rows of Tables 14 and 17 at M 0.2728
     dt = res.value(14, "kalviste_dt", "tw_w_fixed", 0.0)
