@@ -179,6 +179,28 @@ def test_table_32_exactly(f99a):
     assert scaled.value_mps2 == pytest.approx(aa.value_mps2, rel=1e-12)
 
 
+def test_axial_agility_both_transitions_named(f99a):
+    """'point' (2.0 s at a point, Tables 10-12) and 'eq3' (Eq. 3's max(spool, speed brake)
+    = 4 s, Table 32): the same Delta P_s over either time."""
+    from agility_metrics.point_metrics import AA_TRANSITIONS, aa_transition_time_s
+    from agility_sim.errors import AgilityError
+
+    assert AA_TRANSITIONS == ("point", "eq3")
+    pt = axial_agility_point(f99a, H, 0.2728, transition="point")
+    e3 = axial_agility_point(f99a, H, 0.2728, transition="eq3")
+    assert float(pt.transition_time_s) == 2.0 and float(e3.transition_time_s) == 4.0
+    assert float(e3.transition_time_s) == max(f99a.spool_time_s, f99a.speedbrake_time_s)
+    assert float(pt.value_mps2) / FT == pytest.approx(190.716, rel=1e-3)  # Table 10
+    assert float(e3.value_mps2) == pytest.approx(float(pt.value_mps2) / 2.0, rel=1e-12)
+    # Table 32's 2-6 s are Eq. 3's 4 s x (1 + d), d = -50 ... +50 %
+    scales = np.array([0.5, 0.75, 1.0, 1.25, 1.5])
+    assert aa_transition_time_s(f99a, "eq3", scales) == pytest.approx([2, 3, 4, 5, 6])
+    d = point_metrics(f99a, H, 0.2728)
+    assert d["axial_agility_eq3_mps2"] == pytest.approx(float(e3.value_mps2), rel=1e-12)
+    with pytest.raises(AgilityError, match="transition"):
+        aa_transition_time_s(f99a, "guess")
+
+
 def test_point_metrics_keys_and_mcatee(f99a):
     d = point_metrics(f99a, H, 0.4)
     for key in ("herbst_axial_mps3", "herbst_turn_rad_s2", "herbst_pitch_rad_s2",

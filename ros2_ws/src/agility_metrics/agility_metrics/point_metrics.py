@@ -19,9 +19,12 @@ g sqrt(n^2 - 1)/V; the available n is the thesis's n_i = min(n_max, C_Lmax q S /
   acceleration; it reproduces Table 30). Instantaneous: at the available n and ITR;
   sustained: at the sustained n and STR.
 * Eidetics axial agility AA = (Ps(max A/B, brake in) - Ps(idle, brake out))/dt at the same
-  (h, M, N_z); dt = max(P_s-state change time, speed-brake time). The P_s-state change
-  time is the aircraft file's ``controls.ps_transition_time`` (the thesis's Fig. 21; see
-  :func:`ps_transition_time_s`), falling back to the spool time.
+  (h, M, N_z), with one of two named transition times (:data:`AA_TRANSITIONS`):
+  ``"point"``, the aircraft file's ``controls.ps_transition_time`` at a point (the
+  thesis's Fig. 21 model input; 2.0 s for the F-99A: what its Tables 10-12 used), or
+  ``"eq3"``, Eq. 3's larger of the engine spool and speed-brake times (4 s: what its
+  Table 32 used, 2-6 s over the power-rate variation). Both are the larger of their time
+  and the speed-brake time.
 * McAtee: ITR, max-g bleed rate and 1-g acceleration in KCAS/s.
 """
 
@@ -47,6 +50,8 @@ from agility_metrics.point import (
 G0_MPS2 = 9.80665
 DEG = math.pi / 180.0
 ROLL_MODELS = ("capture_table", "rate_limit")
+#: the transition times of the axial agility: at a point (Tables 10-12) or Eq. 3 (Table 32)
+AA_TRANSITIONS = ("point", "eq3")
 _DT_S = 1e-3  #: time step of the central differences along the constant-maneuver path
 
 
@@ -183,20 +188,36 @@ class AxialAgility(NamedTuple):
     transition_time_s: np.ndarray
 
 
+def aa_transition_time_s(ac: Aircraft, transition: str = "point", scale=1.0) -> np.ndarray:
+    """The axial agility's transition time [s] for a named choice of :data:`AA_TRANSITIONS`:
+    max(``time`` x ``scale``, speed-brake time), ``time`` the P_s-state change time at a
+    point (``"point"``) or the engine spool time (``"eq3"``, the thesis's Eq. 3)."""
+    if transition == "point":
+        base = ps_transition_time_s(ac)
+    elif transition == "eq3":
+        base = float(ac.spool_time_s)
+    else:
+        from agility_sim.errors import UnknownNameError
+
+        raise UnknownNameError("axial-agility transition", transition, list(AA_TRANSITIONS))
+    return eidetics.transition_time(base * np.asarray(scale, dtype=float), ac.speedbrake_time_s)
+
+
 def axial_agility_point(ac: Aircraft, altitude_m, mach, load_factor=1.0,
                         transition_time_s=None, weight_n=None, thrust_scale=1.0,
-                        wing_area_scale=1.0, spool_time_scale=1.0) -> AxialAgility:
-    """Eidetics AA at (h, M, N_z): both P_s states at the same condition (METRICS.md §3.2).
+                        wing_area_scale=1.0, spool_time_scale=1.0,
+                        transition: str = "point") -> AxialAgility:
+    """Eidetics AA at (h, M, N_z): both P_s states at the same condition.
 
     P_s,max: max A/B, speed brake in; P_s,min: idle, speed brake out. dt: the given
-    transition time, or max(P_s-state change time x scale, speed-brake time).
+    transition time, or :func:`aa_transition_time_s` of the named ``transition`` with
+    ``spool_time_scale``.
     """
     kw = {"weight_n": weight_n, "thrust_scale": thrust_scale, "wing_area_scale": wing_area_scale}
     hi = level_forces(ac, altitude_m, mach, load_factor, 1.0, 0.0, **kw)
     lo = level_forces(ac, altitude_m, mach, load_factor, 0.0, 1.0, **kw)
     if transition_time_s is None:
-        transition_time_s = eidetics.transition_time(
-            ps_transition_time_s(ac) * np.asarray(spool_time_scale), ac.speedbrake_time_s)
+        transition_time_s = aa_transition_time_s(ac, transition, spool_time_scale)
     dt = np.asarray(transition_time_s, dtype=float)
     ps_max, ps_min, dt = np.broadcast_arrays(hi.specific_excess_power_mps,
                                              lo.specific_excess_power_mps, dt)
@@ -215,6 +236,7 @@ def point_metrics(ac: Aircraft, altitude_m, mach, weight_n=None, thrust_scale=1.
     ts = torsional_agility_point(ac, altitude_m, mach, sustained=True, **kw)
     tr = torsional_agility_point(ac, altitude_m, mach, roll_model="rate_limit", **kw)
     aa = axial_agility_point(ac, altitude_m, mach, **kw)
+    aa3 = axial_agility_point(ac, altitude_m, mach, transition="eq3", **kw)
     pp = point_performance(ac, altitude_m, mach, **{k: v for k, v in kw.items()
                                                      if v is not None})
     return {
@@ -229,6 +251,8 @@ def point_metrics(ac: Aircraft, altitude_m, mach, weight_n=None, thrust_scale=1.
         "axial_agility_mps2": aa.value_mps2,
         "axial_agility_delta_ps_mps": aa.delta_ps_mps,
         "axial_agility_transition_time_s": aa.transition_time_s,
+        "axial_agility_eq3_mps2": aa3.value_mps2,
+        "axial_agility_eq3_transition_time_s": aa3.transition_time_s,
         "mcatee_turn_rate_rad_s": pp.turn_rate_instantaneous_rad_s,
         "mcatee_bleed_rate_kcas_s": pp.cas_rate_max_g_mps2 / KT_MPS,
         "mcatee_accel_1g_kcas_s": pp.cas_rate_1g_mps2 / KT_MPS,

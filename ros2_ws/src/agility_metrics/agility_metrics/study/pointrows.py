@@ -8,8 +8,11 @@ Evaluated at the run's initial condition (the trajectory's: M 0.8, 0.4 or 0.2728
   turn rate, TA at the corner and the TA maximum over a Mach sweep at the run's altitude;
 * roll-rate runs of trajectory 2: Table 30's TA, 90 deg over the roll-rate limit (the
   ``rate_limit`` roll model) times the run's roll-rate scale, at the available load factor;
-* power runs of trajectory 3: Table 32's AA with the transition time = the spool time x
-  the run's scale (max with the speed-brake time).
+* power runs of trajectory 3: Table 32's AA with Eq. 3's transition time (the spool time
+  x the run's scale, max with the speed-brake time).
+
+The axial agility of the metrics runs is given both ways: ``eidetics_axial`` with the
+transition time at a point (as Tables 10-12) and ``eidetics_axial_eq3`` with Eq. 3's.
 """
 
 from __future__ import annotations
@@ -19,6 +22,11 @@ import math
 import numpy as np
 from agility_sim.units import FT_M, KT_MPS, LBF_N
 
+#: the axial agility's transition time as the thesis took it (point_metrics.AA_TRANSITIONS):
+#: Tables 10-12 at a point (2.0 s: Table 10's 190.7 ft/s^2 is our 381 ft/s Delta P_s over
+#: 2.0 s), Table 32 as Eq. 3's spool time (its 2-6 s are 4 s x (1 + d))
+TABLES_10_12_TRANSITION = "point"
+TABLE32_TRANSITION = "eq3"
 #: Mach sweep of Table 13's TA maximum (at the run's altitude)
 TA_SWEEP_MACH = np.linspace(0.30, 0.90, 601)
 
@@ -58,7 +66,10 @@ def point_rows(rec, aircraft) -> dict[str, dict]:
         out["eidetics_torsional_inst"] = _e(d["torsional_agility_rad_s2"], "rad/s^2", src)
         out["eidetics_torsional_sust"] = _e(d["torsional_agility_sustained_rad_s2"], "rad/s^2",
                                             src)
-        out["eidetics_axial"] = _e(d["axial_agility_mps2"], "m/s^2", src)
+        out["eidetics_axial"] = _e(d["axial_agility_mps2"], "m/s^2",
+                                   f"{src} (transition={TABLES_10_12_TRANSITION!r})")
+        out["eidetics_axial_eq3"] = _e(d["axial_agility_eq3_mps2"], "m/s^2",
+                                       f"{src} (transition='eq3')")
         out["mcatee_turn_rate"] = _e(d["mcatee_turn_rate_rad_s"], "rad/s", src)
         out["mcatee_bleed_rate"] = _e(np.asarray(d["mcatee_bleed_rate_kcas_s"]) * KT_MPS, "m/s^2",
                                       src, "dV_CAS/dt at max g")
@@ -73,12 +84,10 @@ def point_rows(rec, aircraft) -> dict[str, dict]:
         out["eidetics_torsional"] = _e(ta.value_rad_s2, "rad/s^2", src)
         out["roll_time_90"] = _e(ta.capture_time_s, "s", src)
     elif spec.trajectory == 3 and "power_time" in {v.mode for v in spec.variations}:
-        from agility_metrics.metrics import eidetics
-
         scale = float(spec.params.get("spool_time_scale", 1.0))
-        dt = eidetics.transition_time(aircraft.spool_time_s * scale, aircraft.speedbrake_time_s)
-        aa = pm.axial_agility_point(aircraft, h, m, transition_time_s=dt, **kw)
-        src = "point_metrics.axial_agility_point(spool time x scale)"
+        aa = pm.axial_agility_point(aircraft, h, m, transition=TABLE32_TRANSITION,
+                                    spool_time_scale=scale, **kw)
+        src = f"point_metrics.axial_agility_point(transition={TABLE32_TRANSITION!r})"
         dps_ft_s = float(np.ravel(aa.delta_ps_mps)[0]) / FT_M
         out["eidetics_axial"] = _e(aa.value_mps2, "m/s^2", src,
                                    f"delta P_s {dps_ft_s:.1f} ft/s at 1 g")

@@ -83,10 +83,19 @@ KNOWN_DIFFERENCES = (
      "vary with roll, pitch or power rates); at the aircraft's own 80 deg/s roll and 10 g/s "
      "the roll-in makes the cycle up to 7 % longer and EA up to 22 % lower. EA is a small "
      "difference of large numbers and changes sign where the turn gains energy."),
-    ("Eidetics axial agility vs power-transition time (Table 32)",
-     "The thesis's Delta P_s = 586.4 ft/s is not the Table 10 state pair (381 ft/s at 1 g, "
-     "190.7 ft/s^2 over 2 s); its states are not stated. We use the Table 10 states with the "
-     "spool time x (1 + d), so the values are lower but the slope (-1.280) is the same."),
+    ("Eidetics axial agility: which transition time (Tables 10-12, 32)",
+     "The thesis used two. Tables 10-12 take the P_s-state change time at a point (its "
+     "Fig. 21 model input): our Delta P_s of 381 ft/s at M 0.2728, 1 g over 2.0 s gives "
+     "Table 10's 190.7 ft/s^2 (point_metrics transition 'point'). Table 32 takes Eq. 3's "
+     "larger of the spool and speed-brake times, 4 s x (1 + d) = 2-6 s (transition "
+     "'eq3'); with it the same Delta P_s gives 95.4 ft/s^2 at 4 s, 35 % under the "
+     "thesis's 146.6, because Table 32's Delta P_s = 586.4 ft/s is not the M 0.2728 state "
+     "pair its title names but the M 0.4 one: Table 11's 293.292 ft/s^2 x 2.0 s = 586.6 "
+     "ft/s (the model gives 586.6 there too, tests/metrics/test_metrics_thesis.py). So "
+     "the thesis took Table 32's states at trajectory 2's Mach and Eq. 3's times; we "
+     "evaluate it at the M 0.2728 it is labelled with. The slope (-1.280) is the same. "
+     "The metrics runs carry both transitions (eidetics_axial: 'point', "
+     "eidetics_axial_eq3: 'eq3')."),
     ("Eidetics pitch agility (Tables 29, 31)",
      "The 1-s mean pitch rate depends on how angle of attack builds during the g-onset: "
      "trajectory 1's is 26.7 deg/s against Table 29's 29.5 (the 5-s mean 25.9 against "

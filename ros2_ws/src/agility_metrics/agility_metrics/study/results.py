@@ -24,6 +24,7 @@ TO_THESIS: dict[str, float] = {
     "herbst_axial": 1 / FT_M, "herbst_turn": 1 / DEG_RAD, "herbst_pitch": 1 / DEG_RAD,
     "eidetics_torsional_inst": 1 / DEG_RAD, "eidetics_torsional_sust": 1 / DEG_RAD,
     "eidetics_torsional": 1 / DEG_RAD, "eidetics_axial": 1 / FT_M,
+    "eidetics_axial_eq3": 1 / FT_M,
     "kalviste_dt": 1 / FT_M, "kalviste_v_vc": 1.0, "kalviste_cct": 1.0,
     "dorn_inv_dt": FT_M, "dorn_ea": 1 / FT_M, "dorn_alat": FT_M**2,
     "mcatee_turn_rate": 1 / DEG_RAD, "mcatee_bleed_rate": 1 / KT_MPS,
