@@ -9,18 +9,15 @@ from pathlib import Path
 from agility_metrics.study.correlate import Bar, Figure
 
 
-def _label(b: Bar, fig: Figure) -> str:
-    return b.label if fig.mode is not None else f"{b.label} [{b.column}]"
-
-
-def draw_figure(fig: Figure, ours: list[Bar], thesis: list[Bar], path: Path) -> Path:
+def draw_figure(fig: Figure, ours: list[Bar], thesis: list[Bar], path: Path,
+                title_note: str = "") -> Path:
     """Grouped horizontal bars: ours and the thesis's, per applicable metric."""
     import matplotlib
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    labels = [_label(b, fig) for b in ours]
+    labels = [b.label for b in ours]
     th = {(b.metric, b.column): b.required_pct for b in thesis}
     y = list(range(len(ours)))
     vo = [b.required_pct for b in ours]
@@ -42,7 +39,7 @@ def draw_figure(fig: Figure, ours: list[Bar], thesis: list[Bar], path: Path) -> 
     ax.set_yticks(y, labels, fontsize=8)
     ax.invert_yaxis()
     ax.set_xlabel("required % change in the metric")
-    ax.set_title(f"Figure {fig.number}. {fig.title}", fontsize=9)
+    ax.set_title(f"Figure {fig.number}. {fig.title}{title_note}", fontsize=9)
     ax.legend(fontsize=8, loc="best")
     f.tight_layout()
     path.parent.mkdir(parents=True, exist_ok=True)

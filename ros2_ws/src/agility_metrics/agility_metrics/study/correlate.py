@@ -18,6 +18,7 @@ trajectory 3 an unload and a power-limited acceleration.
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from dataclasses import dataclass
 
@@ -36,6 +37,19 @@ METRIC_LEGEND = {
     "pitch_agility_5s": "Ep5 Eidetics Pitch (5 sec avg)",
 }
 DESIGN_METRICS = tuple(k for k in METRIC_LEGEND if not k.startswith("pitch_agility"))
+#: the legend codes of the control-rate figures (Appendix C): metrics and control rates
+CONTROL_METRIC_CODES = {"pitch_agility_1s": "Ep1", "pitch_agility_5s": "Ep5",
+                        "eidetics_torsional": "Et", "eidetics_axial": "Ea"}
+CONTROL_RATE_CODES = {"g_onset": "Gon", "roll_rate": "Roll", "power_time": "Pow"}
+#: Table 6 column -> (trajectory, control rate)
+_CONTROL_COLUMN = {"t1_g_onset": (1, "g_onset"), "t2_roll_rate": (2, "roll_rate"),
+                   "t3_g_onset": (3, "g_onset"), "t3_power_time": (3, "power_time")}
+
+
+def control_label(metric: str, column: str) -> str:
+    """A control-figure bar in the thesis's legend codes, e.g. ``Ep1 Gon (Traj #1)``."""
+    traj, rate = _CONTROL_COLUMN[column]
+    return f"{CONTROL_METRIC_CODES[metric]} {CONTROL_RATE_CODES[rate]} (Traj #{traj})"
 
 #: design-variation correlation: the metrics that apply to each trajectory
 APPLICABLE_DESIGN: dict[int, tuple[str, ...]] = {
@@ -75,7 +89,12 @@ class Figure:
     trajectory: int | None = None  #: design figures
     mode: str | None = None  #: design mode; None for the control-rate figures
     columns: tuple[str, ...] = ()  #: control figures: Table 6 columns
-    all_metrics: bool = False  #: Fig. 52: every metric, applicable or not
+    all_metrics: bool = False  #: every metric, applicable or not (Fig. 52, Figs. 55-85)
+
+    def applicable_only(self) -> Figure:
+        """The same figure with only the metrics that apply to its trajectory (our view of
+        Figs. 55-85; the thesis's Fig. 53 is this view of Fig. 52)."""
+        return dataclasses.replace(self, all_metrics=False)
 
 
 _MODE_TXT = {"tw_w_fixed": "T/W, WT = 20000 lbs", "tw_thrust_fixed": "T/W, Fn = const",
@@ -87,12 +106,13 @@ def _design(first: int, traj: int, text: str, output: str, desired: float,
             modes: tuple[str, ...] = _MODES) -> list[Figure]:
     sign = "" if desired > 0 else "-"
     return [Figure(first + i, f"[Traj #{traj}] {sign}1% Change in {text} ({_MODE_TXT[m]})",
-                   output, desired, traj, m) for i, m in enumerate(modes)]
+                   output, desired, traj, m, all_metrics=True) for i, m in enumerate(modes)]
 
 
 def figures() -> list[Figure]:
     """Figs. 52-89 as the thesis captions them (Fig. 85 onwards: W/S WT-fixed has no time
-    figure for trajectory 3, whose time slope is 0 there)."""
+    figure for trajectory 3, whose time slope is 0 there). Figs. 55-85 carry every metric
+    on one plot, as the thesis's text says of its design-parameter plots."""
     figs = [Figure(52, "[Traj # 1] -1% Change in Midpoint Time (ΔT/W%, Wt = 20000 lbs)",
                    "time", -1.0, 1, "tw_w_fixed", all_metrics=True),
             Figure(53, "[Traj # 1] -1% Change in Midpoint Time (ΔT/W%, Wt = 20000 lbs)",
@@ -152,7 +172,8 @@ def figure_bars(fig: Figure, metric_slopes: dict[tuple[str, str], float],
             a_t = traj_slopes.get(("mach_gamma", column))
         for k in keys:
             a_m = metric_slopes.get((k, column))
-            bars.append(Bar(k, METRIC_LEGEND.get(k, k), column,
+            label = METRIC_LEGEND.get(k, k) if fig.mode is not None else control_label(k, column)
+            bars.append(Bar(k, label, column,
                             required_change(a_m, a_t, fig.desired_pct),
                             math.nan if a_m is None else a_m, math.nan if a_t is None else a_t))
     return bars

@@ -16,7 +16,13 @@ from pathlib import Path
 
 from agility_metrics.study import compare
 from agility_metrics.study.causes import cause_of
-from agility_metrics.study.correlate import Bar, Figure, figure_bars, figures
+from agility_metrics.study.correlate import (
+    APPLICABLE_DESIGN,
+    Bar,
+    Figure,
+    figure_bars,
+    figures,
+)
 from agility_metrics.study.fit import Fit, fit_series, signs_agree
 from agility_metrics.study.layout import SlopeKey, slope_tables, thesis_series
 from agility_metrics.study.results import ResultSet
@@ -362,6 +368,16 @@ def _fmt(v, spec=".1f") -> str:
     return "—" if v is None or (isinstance(v, float) and not math.isfinite(v)) else format(v, spec)
 
 
+#: Appendix C's first figure (Figs. 55-85: every metric on one plot per trajectory output)
+FIRST_APPENDIX_C_FIGURE = 55
+
+
+def _applies(fig: Figure, metric: str) -> bool:
+    if fig.mode is None:
+        return True
+    return metric in APPLICABLE_DESIGN[fig.trajectory]
+
+
 def write_correlation(pairs, out: Path, charts: bool = True) -> list[Path]:
     out.mkdir(parents=True, exist_ok=True)
     rows = []
@@ -370,20 +386,29 @@ def write_correlation(pairs, out: Path, charts: bool = True) -> list[Path]:
         tb = {(b.metric, b.column): b for b in t}
         for b in o:
             tt = tb.get((b.metric, b.column))
-            rows.append([fig.number, fig.title, b.column, b.metric, b.label, b.a_metric,
+            rows.append([fig.number, fig.title, b.column, b.metric, b.label,
+                         int(_applies(fig, b.metric)), b.a_metric,
                          b.a_traj, b.required_pct, tt.a_metric if tt else "",
                          tt.a_traj if tt else "", tt.required_pct if tt else ""])
         if charts:
             from agility_metrics.study.charts import draw_figure
 
             pngs.append(draw_figure(fig, o, t, out / "charts" / f"figure_{fig.number:02d}.png"))
+            if fig.all_metrics and fig.number >= FIRST_APPENDIX_C_FIGURE:
+                # our subset view beside the thesis's all-metrics plot
+                keep = set(APPLICABLE_DESIGN[fig.trajectory])
+                pngs.append(draw_figure(
+                    fig, [b for b in o if b.metric in keep], [b for b in t if b.metric in keep],
+                    out / "charts" / f"figure_{fig.number:02d}_applicable.png",
+                    "\n(ours: only the metrics that apply to the trajectory)"))
     with (out / "correlation.csv").open("w", newline="") as f:
         w = csv.writer(f)
-        w.writerow(["figure", "title", "column", "metric", "label", "a_metric", "a_traj",
+        w.writerow(["figure", "title", "column", "metric", "label", "applicable", "a_metric",
+                    "a_traj",
                     "required_pct", "thesis_a_metric", "thesis_a_traj", "thesis_required_pct"])
         for r in rows:
             w.writerow(["" if isinstance(x, float) and not math.isfinite(x) else x for x in r])
-    md = ["# Correlation (eq. 14): required % change in each applicable metric", "",
+    md = ["# Correlation (eq. 14): required % change in each metric", "",
           "required %Δmetric = (a_metric / a_traj) x desired %Δtraj. 'undefined' where a "
           "slope is missing or the trajectory slope is 0.", ""]
     for fig, o, t in pairs:
@@ -393,11 +418,16 @@ def write_correlation(pairs, out: Path, charts: bool = True) -> list[Path]:
                "|---|---|---|---|---|---|"]
         for b in o:
             tt = tb.get((b.metric, b.column))
-            md.append(f"| {b.label} | {b.column} | {_fmt(b.a_metric, '.3f')} | "
+            na = "" if _applies(fig, b.metric) else " (does not apply)"
+            md.append(f"| {b.label}{na} | {b.column} | {_fmt(b.a_metric, '.3f')} | "
                       f"{_fmt(b.a_traj, '.3f')} | {_fmt(b.required_pct)} | "
                       f"{_fmt(tt.required_pct if tt else None)} |")
         if charts:
             md += ["", f"![Figure {fig.number}](charts/figure_{fig.number:02d}.png)"]
+            if fig.all_metrics and fig.number >= FIRST_APPENDIX_C_FIGURE:
+                md += ["", f"Ours, applicable metrics only: "
+                       f"![Figure {fig.number}, applicable](charts/figure_{fig.number:02d}"
+                       "_applicable.png)"]
         md.append("")
     (out / "correlation.md").write_text("\n".join(md))
     return pngs
