@@ -114,7 +114,7 @@ class PointPerformance(NamedTuple):
 
 def point_performance(ac: Aircraft, altitude_m, mach, **kw) -> PointPerformance:
     """All point-performance numbers at (altitude_m, mach), vectorised."""
-    w = kw.get("weight_n") or ac.weight_n
+    w = ac.weight_n if kw.get("weight_n") is None else kw["weight_n"]  # float or per point
     n_hi, _ = load_factor_available(ac, altitude_m, mach, kw.get("weight_n"),
                                     kw.get("wing_area_scale", 1.0))
     one = level_forces(ac, altitude_m, mach, 1.0, **kw)

@@ -1,0 +1,152 @@
+"""One sweep task: a batch of designs of one aircraft flown and measured, as an Arrow table.
+
+Each maneuver of the spec is flown once for the whole batch with the vectorised core
+(:func:`agility_sim.maneuvers.fly` over per-aircraft Mach, altitude, weight and
+:class:`~agility_sim.state.Design` scales; C_Lmax and n_max through
+:mod:`agility_metrics.sweep.scaling`). A batch the core refuses is flown design by
+design, so one bad design costs only its own row's values. The metrics come from the
+metric library (``maneuver_metrics``, ``trajectory``, ``point_metrics``); nothing is
+computed here. Columns (SI, units in the names):
+
+* the design's columns (``design_id``, ``aircraft``, parameter labels, method columns);
+* per maneuver label L: ``L.completed``, ``L.reason``, ``L.error``, every trajectory output
+  ``L.out.KEY`` and every maneuver metric ``L.KEY``, each with ``... .valid``;
+* ``point.KEY`` and ``point.KEY.valid`` for the point metrics at the condition.
+
+No timing goes into the table, so the same batch gives the same bytes anywhere.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pyarrow as pa
+from agility_sim.aircraft import Aircraft, load_aircraft
+from agility_sim.errors import AgilityError
+from agility_sim.maneuvers import build_maneuver, fly
+from agility_sim.state import Design
+from agility_sim.units import FT_M, LBF_N
+
+from agility_metrics.sweep.scaling import flight_aircraft, point_aircraft
+from agility_metrics.sweep.spec import ManeuverSpec, SweepSpec
+
+#: keys of agility_metrics.trajectory.trajectory_outputs (loop-top ones only for loops)
+TRAJECTORY_KEYS = ("time_s", "mach", "altitude_m", "true_airspeed_mps", "flight_path_angle_rad",
+                   "heading_change_rad", "turn_rate_rad_s", "downrange_m", "radial_distance_m",
+                   "energy_ratio", "altitude_change_max_m", "time_mid_s", "altitude_mid_m",
+                   "mach_mid", "downrange_mid_m", "energy_ratio_mid")
+DESIGN_SCALES = ("thrust_scale", "wing_area_scale", "roll_rate_scale", "g_onset_scale",
+                 "spool_time_scale")
+
+
+def _condition(spec: SweepSpec, m: ManeuverSpec | None, f: dict, n: int):
+    mach = f["mach"] if "mach" in f else np.full(n, m.mach if m and m.mach else spec.mach)
+    alt = (f["altitude_ft"] if "altitude_ft" in f
+           else np.full(n, m.altitude_ft if m and m.altitude_ft is not None
+                        else spec.altitude_ft))
+    return np.asarray(mach, float), np.asarray(alt, float)
+
+
+def _fly(m: ManeuverSpec, ac: Aircraft, f: dict, mach, alt, dt_s: float):
+    """The maneuver flown for designs ``f`` (batch arrays): a FlightRun."""
+    man = build_maneuver(m.name, m.params)
+    design = Design(**{k: man.params[k] * np.asarray(f[k], float) for k in DESIGN_SCALES})
+    weight_lb = ac.weight_n / LBF_N * np.asarray(f["weight_scale"], float)
+    flown_ac = flight_aircraft(ac, f["cl_max_scale"], f["n_max_scale"])
+    return man, fly(man, flown_ac, dt_s, mach=mach, altitude_ft=alt, design=design,
+                    weight_lb=weight_lb)
+
+
+def _measure(m: ManeuverSpec, man, ac: Aircraft, f1: dict, h: dict, events: list,
+             cols: dict, i: int) -> None:
+    from agility_metrics.maneuver_metrics import compute_maneuver_metrics, metric_context
+    from agility_metrics.trajectory import trajectory_outputs
+
+    out = trajectory_outputs(h)
+    ok = bool(cols[f"{m.label}.completed"][i])
+    for k in TRAJECTORY_KEYS:
+        v = float(out.get(k, math.nan))
+        cols[f"{m.label}.out.{k}"][i] = v
+        cols[f"{m.label}.out.{k}.valid"][i] = ok and math.isfinite(v)
+    ac_i = flight_aircraft(ac, float(f1["cl_max_scale"]), float(f1["n_max_scale"]))
+    params = {**man.params, "thrust_scale": man.params["thrust_scale"] * f1["thrust_scale"],
+              "wing_area_scale": man.params["wing_area_scale"] * f1["wing_area_scale"]}
+    ctx = metric_context(ac_i, m.name, h, params=params)
+    for key, r in compute_maneuver_metrics(m.name, h, events, ctx).items():
+        v = float(r.value) if r.value is not None else math.nan
+        valid = bool(r.valid) and math.isfinite(v)
+        cols.setdefault(f"{m.label}.{key}", [math.nan] * len(cols["design_id"]))[i] = v
+        cols.setdefault(f"{m.label}.{key}.valid", [False] * len(cols["design_id"]))[i] = valid
+
+
+def fly_maneuver(spec: SweepSpec, m: ManeuverSpec, ac: Aircraft, f: dict, cols: dict) -> None:
+    """Fly ``m`` for every design of the batch and put its columns into ``cols``."""
+    from agility_metrics.study.headless import event_dict
+
+    n = len(cols["design_id"])
+    mach, alt = _condition(spec, m, f, n)
+    cols[f"{m.label}.completed"] = [False] * n
+    cols[f"{m.label}.reason"] = [""] * n
+    cols[f"{m.label}.error"] = [""] * n
+    for k in TRAJECTORY_KEYS:
+        cols[f"{m.label}.out.{k}"] = [math.nan] * n
+        cols[f"{m.label}.out.{k}.valid"] = [False] * n
+    try:
+        man, run = _fly(m, ac, f, mach, alt, spec.dt_s)
+        runs = [(run, i) for i in range(n)]
+    except (AgilityError, ValueError, FloatingPointError):
+        runs = []  # the batch refused: each design alone, so only the bad ones fail
+        for i in range(n):
+            fi = {k: np.asarray(v)[i:i + 1] for k, v in f.items()}
+            try:
+                man, r = _fly(m, ac, fi, mach[i:i + 1], alt[i:i + 1], spec.dt_s)
+                runs.append((r, 0))
+            except (AgilityError, ValueError, FloatingPointError) as exc:
+                runs.append((None, f"{type(exc).__name__}: {exc}"))
+    for i, (r, j) in enumerate(runs):
+        if r is None:
+            cols[f"{m.label}.error"][i] = j
+            continue
+        cols[f"{m.label}.completed"][i] = bool(np.ravel(r.completed)[j])
+        cols[f"{m.label}.reason"][i] = r.reason[j]
+        h = r.single(j)
+        events = [event_dict(e._replace(index=0)) for e in r.events_of(j)]
+        f1 = {k: float(np.asarray(v)[i]) for k, v in f.items()}
+        try:
+            _measure(m, r.maneuver, ac, f1, h, events, cols, i)
+        except (AgilityError, ValueError, FloatingPointError, IndexError) as exc:
+            cols[f"{m.label}.error"][i] = f"metrics: {type(exc).__name__}: {exc}"
+
+
+def point_columns(spec: SweepSpec, ac: Aircraft, f: dict, cols: dict) -> None:
+    """The point metrics of every design at the condition (one vectorised call)."""
+    if not spec.point_metrics:
+        return
+    from agility_metrics.point_metrics import point_metrics
+
+    n = len(cols["design_id"])
+    mach, alt = _condition(spec, None, f, n)
+    w = ac.weight_n * np.asarray(f["weight_scale"], float)
+    with np.errstate(all="ignore"):
+        got = point_metrics(point_aircraft(ac, f), alt * FT_M, mach, weight_n=w,
+                            thrust_scale=np.asarray(f["thrust_scale"], float),
+                            wing_area_scale=np.asarray(f["wing_area_scale"], float))
+    for k in spec.point_metrics:
+        v = np.broadcast_to(np.asarray(got[k], dtype=float), (n,)).astype(float)
+        cols[f"point.{k}"] = v
+        cols[f"point.{k}.valid"] = np.isfinite(v)
+
+
+def fly_partition(spec: SweepSpec, design_cols: dict, factors: dict) -> pa.Table:
+    """Fly and measure one partition (designs of one aircraft): its Arrow table."""
+    aircraft = design_cols["aircraft"][0]
+    if any(a != aircraft for a in design_cols["aircraft"]):
+        raise ValueError("fly_partition: one aircraft per partition")
+    ac = load_aircraft(aircraft)
+    cols: dict = {k: (list(v) if isinstance(v, list) else np.asarray(v))
+                  for k, v in design_cols.items()}
+    for m in spec.maneuvers:
+        fly_maneuver(spec, m, ac, factors, cols)
+    point_columns(spec, ac, factors, cols)
+    return pa.table({k: pa.array(v) for k, v in cols.items()})
