@@ -13,11 +13,13 @@ computed here. Columns (SI, units in the names):
   ``L.out.KEY`` and every maneuver metric ``L.KEY``, each with ``... .valid``;
 * ``point.KEY`` and ``point.KEY.valid`` for the point metrics at the condition.
 
-No timing goes into the table, so the same batch gives the same bytes anywhere.
+A value that does not exist is null. No timing goes into the table, so the same batch
+gives the same bytes anywhere.
 """
 
 from __future__ import annotations
 
+import functools
 import math
 
 import numpy as np
@@ -138,15 +140,22 @@ def point_columns(spec: SweepSpec, ac: Aircraft, f: dict, cols: dict) -> None:
         cols[f"point.{k}.valid"] = np.isfinite(v)
 
 
+@functools.lru_cache(maxsize=16)
+def _aircraft(name: str) -> Aircraft:
+    """Aircraft by name, parsed once per worker process (they are immutable)."""
+    return load_aircraft(name)
+
+
 def fly_partition(spec: SweepSpec, design_cols: dict, factors: dict) -> pa.Table:
     """Fly and measure one partition (designs of one aircraft): its Arrow table."""
     aircraft = design_cols["aircraft"][0]
     if any(a != aircraft for a in design_cols["aircraft"]):
         raise ValueError("fly_partition: one aircraft per partition")
-    ac = load_aircraft(aircraft)
+    ac = _aircraft(aircraft)
     cols: dict = {k: (list(v) if isinstance(v, list) else np.asarray(v))
                   for k, v in design_cols.items()}
     for m in spec.maneuvers:
         fly_maneuver(spec, m, ac, factors, cols)
     point_columns(spec, ac, factors, cols)
-    return pa.table({k: pa.array(v) for k, v in cols.items()})
+    # NaN (no value: a loop-top output of a flight without a loop top) is stored as null
+    return pa.table({k: pa.array(v, from_pandas=True) for k, v in cols.items()})

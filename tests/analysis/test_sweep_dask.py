@@ -1,0 +1,133 @@
+"""Sweeps on a real distributed.LocalCluster (2 worker processes): equal to the serial run
+bit for bit, with a worker killed mid-sweep, resumed after an interrupt, and through the
+command line against the cluster's scheduler address."""
+
+from __future__ import annotations
+
+import os
+import signal
+import subprocess
+
+import pyarrow.parquet as pq
+import pytest
+import yaml
+from agility_metrics.sweep.run import read_table, run_sweep
+from agility_metrics.sweep.spec import parse_spec
+from conftest import AGILITY
+
+pytestmark = pytest.mark.slow
+
+SPEC = {
+    "name": "tiny",
+    "aircraft": ["f99a"],
+    "condition": {"mach": 0.5, "altitude_ft": 10000},
+    "maneuvers": [{"name": "combat_cycle", "label": "cc",
+                   "params": {"heading_change_deg": 60, "roll_rate_scale": 10,
+                              "g_onset_scale": 10}}],
+    "point_metrics": ["herbst_axial_mps3", "mcatee_turn_rate_rad_s"],
+    "parameters": [{"name": "thrust_scale", "range": [0.9, 1.1]},
+                   {"name": "cl_max_scale", "range": [0.9, 1.1]}],
+    "design": {"method": "latin_hypercube", "samples": 8, "seed": 7},
+    "run": {"batch_size": 2, "dt_s": 0.02},
+}
+
+
+@pytest.fixture(scope="module")
+def spec():
+    return parse_spec(SPEC, "tiny.yaml")
+
+
+@pytest.fixture(scope="module")
+def serial(spec, tmp_path_factory):
+    out = tmp_path_factory.mktemp("serial")
+    res = run_sweep(spec, out)
+    assert res.flown_designs == 8 and not res.failed
+    return out
+
+
+@pytest.fixture(scope="module")
+def client():
+    from distributed import Client, LocalCluster
+
+    cluster = LocalCluster(n_workers=2, threads_per_worker=1, processes=True,
+                           dashboard_address=None, silence_logs=40)
+    c = Client(cluster)
+    yield c
+    c.close()
+    cluster.close()
+
+
+def _same(a, b) -> None:
+    ta, tb = read_table(a), read_table(b)
+    assert ta.num_rows == 8
+    assert ta.equals(tb)
+    assert (a / "designs.csv").read_bytes() == (b / "designs.csv").read_bytes()
+
+
+def test_dask_equals_serial(spec, serial, client, tmp_path):
+    res = run_sweep(spec, tmp_path, client=client)
+    assert res.flown_designs == 8 and res.partitions == 4 and not res.failed
+    _same(tmp_path, serial)
+    t = read_table(tmp_path)
+    assert all(t.column("cc.completed").to_pylist())
+    assert all(t.column("cc.dt_m_s.valid").to_pylist())
+
+
+def test_killed_worker_costs_only_its_tasks(spec, serial, client, tmp_path):
+    before = client.run(os.getpid)
+    killed: list[int] = []
+
+    def kill_one(p, table) -> None:
+        if killed:
+            return
+        busy = [w for w, keys in client.processing().items() if keys and w in before]
+        if busy:
+            killed.append(before[busy[0]])
+            os.kill(before[busy[0]], signal.SIGKILL)
+
+    res = run_sweep(spec, tmp_path, client=client, on_partition=kill_one)
+    assert killed, "no worker was busy after the first partition"
+    assert not res.failed and res.flown_designs == 8
+    _same(tmp_path, serial)
+    client.wait_for_workers(2, timeout=60)  # the nanny restarted it
+    assert killed[0] not in client.run(os.getpid).values()
+
+
+class Interrupt(Exception):
+    pass
+
+
+def test_resume_flies_only_the_missing_designs(spec, serial, client, tmp_path):
+    written: list[int] = []
+
+    def stop_after_two(p, table) -> None:
+        written.append(p.rows.size)
+        if len(written) == 2:
+            raise Interrupt
+
+    with pytest.raises(Interrupt):
+        run_sweep(spec, tmp_path, client=client, on_partition=stop_after_two)
+    parts = sorted((tmp_path / "partitions").glob("part-*.parquet"))
+    on_disk = sum(pq.read_metadata(p).num_rows for p in parts)
+    assert on_disk == 4 and not (tmp_path / "designs.parquet").exists()
+    res = run_sweep(spec, tmp_path, client=client, resume=True)
+    assert res.reused_designs == 4 and res.flown_designs == 4
+    _same(tmp_path, serial)
+    again = run_sweep(spec, tmp_path, client=client, resume=True)
+    assert again.flown_designs == 0 and again.reused_designs == 8
+
+
+def test_cli_against_a_scheduler_address(serial, client, tmp_path):
+    spec_file = tmp_path / "tiny.yaml"
+    spec_file.write_text(yaml.safe_dump(SPEC))
+    out = tmp_path / "out"
+    r = subprocess.run([str(AGILITY), "sweep", str(spec_file), "--out", str(out),
+                        "--scheduler", client.scheduler.address],
+                       capture_output=True, text=True, timeout=300)
+    assert r.returncode == 0, r.stderr
+    assert f"scheduler {client.scheduler.address}" in r.stderr
+    assert "flew 8 designs" in r.stderr
+    _same(out, serial)
+    report = (out / "report" / "report.md").read_text()
+    assert "Do the metrics predict the trajectory outcomes?" in report
+    assert (out / "report" / "tornado.png").stat().st_size > 1000
