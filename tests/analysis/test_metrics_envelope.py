@@ -29,8 +29,8 @@ ALTS = (5000.0, 10000.0, 20000.0)
 MACHS = (0.3, 0.5, 0.7, 0.9)
 CHARTS = ("herbst_mach", "torsional_agility_mach", "ps_torsional_agility",
           "torsional_agility_alt_mach", "axial_agility_alt_mach", "axial_agility_mach",
-          "mcatee_accel_alt_mach", "doghouse", "dt_alt_mach", "v_over_vc_alt_mach",
-          "cct_alt_mach", "v_over_vc_heading", "dt_mach")
+          "mcatee_accel_alt_mach", "doghouse", "mcatee_dst", "dt_alt_mach",
+          "v_over_vc_alt_mach", "cct_alt_mach", "v_over_vc_heading", "dt_heading", "dt_mach")
 
 
 @pytest.fixture(scope="module")
@@ -107,6 +107,36 @@ def test_line_charts_agree_with_agility_point(f99a, charts):
     # the doghouse peaks at the corner: M 0.6395, 26.65 deg/s (Table 13)
     best = max(dog, key=lambda r: float(r["turn_rate_deg_s"]))
     assert float(best["turn_rate_deg_s"]) == pytest.approx(26.65, rel=0.01)
+
+
+def test_mcatee_dst_plot_ends_on_tables_20_to_22(f99a, charts):
+    """Each Mach line of the DST plot runs from the 1-g acceleration (zero turn rate) to the
+    max-g bleed rate at the available load factor: Tables 20-22's rates at its ends."""
+    from agility_metrics.envelope.point_charts import dst_data
+
+    mm, nn, rate, cas = dst_data(f99a, 10000.0 * FT, (0.2728, 0.4, 0.8))
+    assert rate[:, 0] == pytest.approx(0.0, abs=1e-9)
+    assert cas[:, 0] == pytest.approx([19.59, 20.91, 21.69], abs=0.01)  # 1-g acceleration
+    assert cas[:, -1] == pytest.approx([14.09, 1.186, -19.87], abs=0.01)  # max-g bleed
+    assert nn[2, -1] == pytest.approx(10.0)
+    assert np.all(np.diff(rate, axis=1) > 0) and np.all(np.diff(cas, axis=1) < 0)
+    out, _ = charts
+    rows = _rows(out / "mcatee_dst.csv")
+    assert {float(r["mach"]) for r in rows} == {0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9}
+
+
+def test_dt_against_heading_change(f99a, charts):
+    """The Fig. 4 format: DT at each heading change; at 180 deg it is the map's DT."""
+    out, _ = charts
+    rows = _rows(out / "dt_heading.csv")
+    dt_map = _rows(out / "dt_alt_mach.csv")
+    for mach in {float(r["mach"]) for r in rows}:
+        line = sorted((float(r["heading_change_deg"]), float(r["dt_ft_s"])) for r in rows
+                      if float(r["mach"]) == mach and r["dt_ft_s"])
+        assert [p for p, _ in line] == [float(x) for x in range(15, 181, 15)]
+        assert all(b > a for (_, a), (_, b) in zip(line, line[1:], strict=False))
+        full = float(_value(dt_map, altitude_ft=10000.0, mach=mach)["dt_ft_s"])
+        assert line[-1][1] == pytest.approx(full, rel=1e-9)
 
 
 def test_combat_cycle_map_equals_single_flights(f99a, charts):

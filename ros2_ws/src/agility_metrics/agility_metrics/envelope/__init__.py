@@ -67,12 +67,14 @@ def make_envelope(ac: Aircraft, out_dir: str | Path, alt_ft: Sequence[float] = D
         point_charts.axial_mach_chart(ac, out, h, a, line),
         point_charts.mcatee_map_chart(ac, out, a, m),
         point_charts.doghouse_chart(ac, out, h, line),
+        point_charts.dst_chart(ac, out, h),
     ]
     if trajectories:
         grid = trajectory_charts.fly_combat_cycles(ac, a, m, progress, controls)
         paths += trajectory_charts.kalviste_map_charts(ac, out, grid)
         k = int(np.argmin(np.abs(a - ref_alt_ft)))
         paths.append(trajectory_charts.v_over_vc_heading_chart(ac, out, grid, k))
+        paths.append(trajectory_charts.dt_heading_chart(ac, out, grid, k))
         fixed = trajectory_charts.fly_fixed_g_turns(ac, a[k] * FT_M, m, FIXED_G_CONTOURS,
                                                     progress, controls)
         paths.append(trajectory_charts.dt_mach_chart(ac, out, a[k] * FT_M, m, fixed, grid, k,

@@ -272,3 +272,57 @@ def doghouse_chart(ac: Aircraft, out: Path, h_m: float, machs: np.ndarray) -> Pa
     return save(fig, out, "doghouse",
                 ("kind", "mach", "load_factor", "turn_rate_deg_s", "load_factor_sustained",
                  "turn_rate_sustained_deg_s", "ps_ft_s", "cas_rate_kcas_s", "radius_ft"), rows)
+
+
+#: Mach lines of McAtee's dynamic-speed-turn plot
+DST_MACHS = (0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9)
+
+
+def dst_data(ac: Aircraft, h_m: float, machs=DST_MACHS, points: int = 25):
+    """McAtee's dynamic-speed-turn data at one altitude, max A/B: for each Mach, N_z from
+    1 g to the available load factor; returns (mach, N_z, turn rate [deg/s], dV_CAS/dt
+    [KCAS/s]) arrays of shape (len(machs), points)."""
+    m = np.asarray(machs, dtype=float)
+    n_av, _ = load_factor_available(ac, np.full_like(m, h_m), m)
+    frac = np.linspace(0.0, 1.0, points)
+    nn = 1.0 + np.outer(np.maximum(n_av - 1.0, 0.0), frac)
+    mm = np.broadcast_to(m[:, None], nn.shape)
+    v = mm * atmosphere(h_m).speed_of_sound_mps
+    rate = G0 * np.sqrt(nn**2 - 1.0) / v / DEG
+    lf = level_forces(ac, np.full(nn.shape, h_m), mm, nn)
+    cas_rate = lf.cas_per_tas * lf.acceleration_mps2 / KT_MPS
+    return mm, nn, rate, cas_rate
+
+
+def dst_chart(ac: Aircraft, out: Path, h_m: float) -> Path:
+    """McAtee's dynamic-speed-turn plot (the thesis's Fig. 10 format): turn rate against the
+    rate of change of calibrated airspeed, one line per Mach from 1 g (the 1-g acceleration,
+    zero turn rate) to the available load factor (the max-g bleed rate), N_z lines across."""
+    mm, nn, rate, cas_rate = dst_data(ac, h_m)
+    fig, (ax,) = figure(width=7.5, height=5.5)
+    for i in range(mm.shape[0]):
+        ax.plot(cas_rate[i], rate[i], lw=1.6, label=f"M {mm[i, 0]:.1f}")
+        ax.plot(cas_rate[i, -1], rate[i, -1], "k.", ms=5)
+    for n in NZ_CONTOURS:
+        if n >= ac.load_factor_max + 1e-9:
+            continue
+        x = [np.interp(n, nn[i], cas_rate[i]) if nn[i, -1] >= n else np.nan
+             for i in range(mm.shape[0])]
+        y = [np.interp(n, nn[i], rate[i]) if nn[i, -1] >= n else np.nan
+             for i in range(mm.shape[0])]
+        ax.plot(x, y, color="0.55", lw=0.7, ls="--")
+        k = next((i for i, v in enumerate(x) if np.isfinite(v)), None)
+        if k is not None:
+            ax.annotate(f"{n:g} g", (x[k], y[k]), fontsize=7, color="0.4")
+    ax.axvline(0.0, color="k", lw=0.8)
+    ax.set_xlabel("rate of change of airspeed dV_CAS/dt [KCAS/s] (bleed < 0 < accelerate)")
+    ax.set_ylabel("turn rate [deg/s]")
+    ax.set_title(f"McAtee dynamic-speed-turn plot, {ac.name}, {h_m / FT_M:,.0f} ft, max A/B"
+                 "\n(dots: max-g bleed rate at the available load factor; dashed: "
+                 "constant N_z)", fontsize=9)
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=7, loc="lower left")
+    rows = [(float(mm[i, j]), float(nn[i, j]), float(rate[i, j]), float(cas_rate[i, j]))
+            for i in range(mm.shape[0]) for j in range(mm.shape[1])]
+    return save(fig, out, "mcatee_dst", ("mach", "load_factor", "turn_rate_deg_s",
+                                         "cas_rate_kcas_s"), rows)

@@ -78,6 +78,8 @@ class CombatCycleGrid:
         self.cct_s = np.full(shape, np.nan)
         self.ea_m_s = np.full(shape, np.nan)
         self.curves: dict[tuple[int, int], tuple[np.ndarray, np.ndarray]] = {}
+        #: (heading changes [rad], DT [m s] at each) through the turn (the Fig. 4 format)
+        self.dt_curves: dict[tuple[int, int], tuple[np.ndarray, np.ndarray]] = {}
 
 
 def fly_combat_cycles(ac: Aircraft, alt_ft: np.ndarray, machs: np.ndarray,
@@ -112,6 +114,7 @@ def fly_combat_cycles(ac: Aircraft, alt_ft: np.ndarray, machs: np.ndarray,
         grid.curves[(int(i), int(j))] = kalviste.v_over_vc_curve(
             h["true_airspeed_mps"], h["heading_rad"], ctx.corner_speed_mps,
             ctx.heading_change_rad)
+        grid.dt_curves[(int(i), int(j))] = dt_heading_curve(h)
     return grid
 
 
@@ -165,6 +168,45 @@ def v_over_vc_heading_chart(ac: Aircraft, out: Path, grid: CombatCycleGrid,
     ax.legend(fontsize=8)
     return save(fig, out, "v_over_vc_heading", ("mach", "heading_change_deg", "v_over_vc"),
                 rows)
+
+
+#: heading changes of the DT-against-heading-change chart [deg]
+DT_HEADINGS_DEG = tuple(float(x) for x in range(15, 181, 15))
+
+
+def dt_heading_curve(h, headings_deg=DT_HEADINGS_DEG) -> tuple[np.ndarray, np.ndarray]:
+    """DT at each required heading change of one turn history, from its first sample
+    (kalviste.point_and_shoot); NaN where the turn did not reach it."""
+    changes = np.radians(np.asarray(headings_deg, dtype=float))
+    dt = np.array([kalviste.point_and_shoot(h["time_s"], h["north_m"], h["east_m"],
+                                            h["heading_rad"], float(c)).dt_m_s
+                   for c in changes])
+    return changes, dt
+
+
+def dt_heading_chart(ac: Aircraft, out: Path, grid: CombatCycleGrid, alt_index: int) -> Path:
+    """DT against the required heading change (the thesis's Fig. 4 format), one altitude,
+    a line per entry Mach."""
+    fig, (ax,) = figure()
+    rows = []
+    picks = np.unique(np.linspace(0, grid.machs.size - 1, min(6, grid.machs.size)).astype(int))
+    for j in picks:
+        curve = grid.dt_curves.get((alt_index, int(j)))
+        if curve is None:
+            continue
+        psi, dt = curve
+        ax.plot(psi / DEG, dt / FT_M, "o-", ms=3, label=f"M {grid.machs[j]:.2f}")
+        rows += [(float(grid.machs[j]), round(float(p / DEG), 9), float(d / FT_M))
+                 for p, d in zip(psi, dt, strict=True)]
+    ax.set_xlim(0.0, 185.0)
+    ax.set_title(f"Kalviste DT against heading change, {grid.alt_ft[alt_index]:,.0f} ft, "
+                 f"{ac.name}\n(max-performance level turn, max A/B; "
+                 f"{CONTROLS[grid.controls][1]})", fontsize=9)
+    ax.set_xlabel("required heading change [deg]")
+    ax.set_ylabel("DT [ft s]")
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=8)
+    return save(fig, out, "dt_heading", ("mach", "heading_change_deg", "dt_ft_s"), rows)
 
 
 def fly_fixed_g_turns(ac: Aircraft, h_m: float, machs: np.ndarray, load_factors,
