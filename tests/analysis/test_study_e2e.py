@@ -100,6 +100,11 @@ def test_reduced_matrix_flies_records_and_reports(study, tmp_path):
     assert all(f["cause"] for f in summary["far_slopes"] if f["table"] == 5)
     md = (tmp_path / "report.md").read_text()
     assert "## Slopes by magnitude" in md and "Within ±25 %" in md
+    # Mitchell's T_steer (the 180-deg max-performance turn) and T_roll (90 deg / p_max)
+    (m3,) = [r for r in summary["mitchell"] if r["trajectory"] == 3]
+    assert 10.0 < m3["t_steer_s"] < 13.0 and m3["t_roll_s"] == pytest.approx(1.125)
+    assert m3["t_steer_s"] == pytest.approx(res.metric_si(
+        res.record("metrics", 3, "tw_w_fixed", 0.0), "mitchell_t_steer"))
     # composite cells compared part by part: Table 14's M_end/M_corner V/Vc, all three
     parts = {c["name"]: c for c in summary["composite"] if c["table"] == 14}
     assert set(parts) == {"M_end", "M_corner", "V/Vc"}

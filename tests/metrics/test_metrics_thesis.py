@@ -201,6 +201,14 @@ def test_axial_agility_both_transitions_named(f99a):
         aa_transition_time_s(f99a, "guess")
 
 
+def test_mitchell_t_roll_is_90_deg_over_the_roll_rate_limit(f99a):
+    """T_roll at a point: the least time to bank 90 deg about V; with the F-99A's 80 deg/s
+    limit it is Table 30's baseline roll time, 1.125 s, at every condition."""
+    for mach in MACHS:
+        d = point_metrics(f99a, H, mach)
+        assert float(d["mitchell_t_roll_s"]) == pytest.approx(90.0 / 80.0, rel=1e-9)
+
+
 def test_point_metrics_keys_and_mcatee(f99a):
     d = point_metrics(f99a, H, 0.4)
     for key in ("herbst_axial_mps3", "herbst_turn_rad_s2", "herbst_pitch_rad_s2",

@@ -26,6 +26,10 @@ g sqrt(n^2 - 1)/V; the available n is the thesis's n_i = min(n_max, C_Lmax q S /
   Table 32 used, 2-6 s over the power-rate variation). Both are the larger of their time
   and the speed-brake time.
 * McAtee: ITR, max-g bleed rate and 1-g acceleration in KCAS/s.
+* Mitchell's T_roll, the least time to bank 90 deg about the velocity vector: 90 deg over
+  the roll-rate limit at the available load factor (the ``rate_limit`` roll model, no roll
+  acceleration). His T_steer, the least time for a 180-deg level turn, needs a flight: it
+  is the combat cycle's ``turn_time_s`` (agility_metrics.maneuver_metrics).
 """
 
 from __future__ import annotations
@@ -248,6 +252,7 @@ def point_metrics(ac: Aircraft, altitude_m, mach, weight_n=None, thrust_scale=1.
         "torsional_agility_rate_limit_rad_s2": tr.value_rad_s2,
         "roll_capture_time_s": ta.capture_time_s,
         "roll_capture_time_sustained_s": ts.capture_time_s,
+        "mitchell_t_roll_s": tr.capture_time_s,
         "axial_agility_mps2": aa.value_mps2,
         "axial_agility_delta_ps_mps": aa.delta_ps_mps,
         "axial_agility_transition_time_s": aa.transition_time_s,

@@ -9,6 +9,8 @@ condition from :mod:`agility_metrics.point_metrics` (when that module is present
 thesis row                 source                                               run
 =========================  ===================================================  ==========
 Kalviste DT, V/Vc, CCT     combat_cycle: dt_m_s, v_over_vc, combat_cycle_time_s  metrics
+Mitchell T_steer           combat_cycle: turn_time_s (180-deg max-perf turn)    metrics
+Mitchell T_roll            point metrics: 90 deg over the roll-rate limit       metrics
 Dorn 1/DT, EA, A_L.A.T.    combat_cycle: inverse_dt_per_m_s, energy_agility_m_s,
                            a_lat_per_m2_s2                                      metrics
 Herbst, Eidetics TA/AA,    point metrics at the trajectory's initial condition  metrics
@@ -48,6 +50,8 @@ COMBAT_CYCLE_KEYS = {
     "dt_m_s": "kalviste_dt", "v_over_vc": "kalviste_v_vc", "combat_cycle_time_s": "kalviste_cct",
     "inverse_dt_per_m_s": "dorn_inv_dt", "energy_agility_m_s": "dorn_ea",
     "a_lat_per_m2_s2": "dorn_alat",
+    # Mitchell's T_steer: the least time for a 180-deg level turn (the thesis's Ch. I)
+    "turn_time_s": "mitchell_t_steer",
 }
 PITCH_KEYS = {"pitch_agility_proxy_s": "pitch_agility_1s",
               "pitch_agility_proxy_5s_s": "pitch_agility_5s"}

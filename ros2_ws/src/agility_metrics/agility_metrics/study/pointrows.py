@@ -75,6 +75,8 @@ def point_rows(rec, aircraft) -> dict[str, dict]:
                                       src, "dV_CAS/dt at max g")
         out["mcatee_accel_rate"] = _e(np.asarray(d["mcatee_accel_1g_kcas_s"]) * KT_MPS, "m/s^2",
                                       src, "dV_CAS/dt at 1 g")
+        out["mitchell_t_roll"] = _e(d["mitchell_t_roll_s"], "s", src,
+                                    "90 deg over the roll-rate limit at the available N_z")
         out.update(_table13(aircraft, h, kw))
     elif spec.trajectory == 2:
         scale = float(spec.params.get("roll_rate_scale", 1.0))

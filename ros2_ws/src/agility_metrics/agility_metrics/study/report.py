@@ -136,6 +136,7 @@ class Summary:
     #: composite cells (Table 13 TR/M, TA/M; Tables 14-16 M_end/M_corner V/Vc), by part
     composite: list[dict] = field(default_factory=list)
     reconstructed_cells: list[dict] = field(default_factory=list)
+    mitchell: list[dict] = field(default_factory=list)  #: T_steer, T_roll per trajectory
 
     @property
     def sign_fraction(self) -> float:
@@ -152,7 +153,8 @@ class Summary:
                 "missing_slopes": self.missing_slopes,
                 "thesis_inconsistent": self.thesis_inconsistent,
                 "slopes": self.slopes, "far_slopes": self.far_slopes,
-                "composite": self.composite, "reconstructed_cells": self.reconstructed_cells}
+                "composite": self.composite, "reconstructed_cells": self.reconstructed_cells,
+                "mitchell": self.mitchell}
 
 
 #: what the Mach of Table 13's TA maximum shows (tests/test_study_compare.py computes it)
@@ -460,6 +462,7 @@ def build_report(res: ResultSet, out: str | Path, charts: bool = True) -> Summar
                 r["table"], r["key"], r["column"]))
             r["diff_reconstructed_pct"] = diff_pct(r["ours"], r["reconstructed"])
     s.thesis_inconsistent = thesis_consistency()
+    s.mitchell = mitchell_rows(res)
     write_correlation(figure_pairs(ours), out, charts)
     (out / "summary.json").write_text(json.dumps(s.to_json(), indent=1, default=str))
     (out / "report.md").write_text(report_markdown(res, s))
@@ -526,6 +529,20 @@ def magnitude_markdown(s: Summary) -> list[str]:
     return lines
 
 
+def mitchell_rows(res: ResultSet) -> list[dict]:
+    """Mitchell's T_steer and T_roll at each trajectory's initial condition (baseline
+    design): named outputs, which the thesis defines (Ch. I) but does not tabulate."""
+    rows = []
+    for traj, t in sorted(TRAJECTORIES.items()):
+        rec = res.record("metrics", traj, DESIGN_MODES[0], 0.0)
+        if rec is None:
+            continue
+        rows.append({"trajectory": traj, "mach": t.mach,
+                     "t_steer_s": res.metric_si(rec, "mitchell_t_steer"),
+                     "t_roll_s": res.metric_si(rec, "mitchell_t_roll")})
+    return rows
+
+
 def composite_markdown(s: Summary) -> list[str]:
     """Composite cells part by part, and the reconstructed cells against both values."""
     lines = []
@@ -579,6 +596,16 @@ def report_markdown(res: ResultSet, s: Summary) -> str:
         lines.append(f"| {b['table']} | {b['variation']} | {b['label']} | {b['thesis_text']} | "
                      f"{_fmt(b['ours'], b['format'])} | {_fmt(b['diff_pct'])} | "
                      f"{'yes' if b['within'] else '**no**'} |")
+    mitchell = mitchell_rows(res)
+    if mitchell:
+        lines += ["", "## Mitchell's T_steer and T_roll", "",
+                  "Defined by the thesis (Ch. I: the least time for a 180-deg level turn; the "
+                  "least time to bank 90 deg about the velocity vector) but not tabulated. "
+                  "T_steer: the metrics run's 180-deg max-performance level turn; T_roll: 90 "
+                  "deg over the roll-rate limit at the available load factor.", "",
+                  "| Trajectory | Mach | T_steer (s) | T_roll (s) |", "|---|---|---|---|"]
+        lines += [f"| {r['trajectory']} | {r['mach']} | {_fmt(r['t_steer_s'], '.2f')} | "
+                  f"{_fmt(r['t_roll_s'], '.3f')} |" for r in mitchell]
     lines += ["", "## Trajectory settings (what was flown for each table)", ""]
     for st in ALL_SETTINGS.values():
         lines.append(f"- `{st.name}`: {st.doc}; parameters {st.params}")

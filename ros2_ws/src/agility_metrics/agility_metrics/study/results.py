@@ -33,7 +33,7 @@ TO_THESIS: dict[str, float] = {
     "eidetics_torsional_max": 1 / DEG_RAD, "corner_mach": 1.0, "ta_max_mach": 1.0,
     "pitch_rate_1s": 1 / DEG_RAD, "pitch_rate_5s": 1 / DEG_RAD,
     "pitch_agility_1s": 1.0, "pitch_agility_5s": 1.0, "roll_time_90": 1.0,
-    "transition_time": 1.0,
+    "transition_time": 1.0, "mitchell_t_steer": 1.0, "mitchell_t_roll": 1.0,
     # trajectory outputs
     "distance": 1 / FT_M, "altitude": 1 / FT_M, "gamma": 1 / DEG_RAD, "mach": 1.0,
     "time": 1.0, "energy": 1.0,
