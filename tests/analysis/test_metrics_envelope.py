@@ -30,7 +30,10 @@ MACHS = (0.3, 0.5, 0.7, 0.9)
 CHARTS = ("herbst_mach", "torsional_agility_mach", "ps_torsional_agility",
           "torsional_agility_alt_mach", "axial_agility_alt_mach", "axial_agility_mach",
           "mcatee_accel_alt_mach", "doghouse", "mcatee_dst", "dt_alt_mach",
-          "v_over_vc_alt_mach", "cct_alt_mach", "v_over_vc_heading", "dt_heading", "dt_mach")
+          "v_over_vc_alt_mach", "cct_alt_mach", "v_over_vc_heading", "dt_heading", "dt_mach",
+          "model_cl_alpha", "model_drag_due_to_lift", "model_cd0_mach",
+          "model_speedbrake_cd_mach", "model_cl_max_mach", "model_thrust_altitude",
+          "model_idle_thrust_altitude", "model_roll_capture", "model_ps_transition")
 
 
 @pytest.fixture(scope="module")
@@ -123,6 +126,27 @@ def test_mcatee_dst_plot_ends_on_tables_20_to_22(f99a, charts):
     out, _ = charts
     rows = _rows(out / "mcatee_dst.csv")
     assert {float(r["mach"]) for r in rows} == {0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9}
+
+
+def test_model_curves_are_the_aircraft_files_numbers(f99a, charts):
+    """Figs. 12-19, 21: the model's own tables, read back through the aircraft."""
+    out, _ = charts
+    cl = _rows(out / "model_cl_alpha.csv")
+    r = _value(cl, alpha_deg=float(cl[10]["alpha_deg"]))
+    assert float(r["cl_m0.4"]) == pytest.approx(3.056 * float(r["alpha_deg"]) * DEG, rel=1e-3)
+    assert max(float(x["cl_m0.4"]) for x in cl) == pytest.approx(1.6, rel=1e-3)  # C_Lmax
+    cap = _rows(out / "model_roll_capture.csv")
+    for n, t in ((1.82, 3.84), (8.68, 6.35), (10.0, 6.80)):
+        got = np.interp(n, [float(x["load_factor"]) for x in cap],
+                        [float(x["capture_time_s"]) for x in cap])
+        assert got == pytest.approx(t, abs=0.01)
+    th = _rows(out / "model_thrust_altitude.csv")
+    t0, _ = f99a.thrust_n.fields(np.array([0.0]), np.array([0.2728]))
+    assert float(_value(th, altitude_ft=0.0)["max_m0.2728_lbf"]) == pytest.approx(
+        float(t0[2][0]) / 4.4482216152605, rel=1e-9)
+    ps = _rows(out / "model_ps_transition.csv")[0]
+    assert (float(ps["ps_transition_s"]), float(ps["spool_s"]), float(ps["speedbrake_s"])) \
+        == (2.0, 4.0, 1.0)
 
 
 def test_dt_against_heading_change(f99a, charts):

@@ -1,4 +1,5 @@
-"""The thesis's chart formats (Figs. 36-49) for an aircraft: PNGs with their CSVs.
+"""The thesis's chart formats (Figs. 4-8, 10, 12-19, 21, 36-49) for an aircraft: PNGs with
+their CSVs.
 
 :func:`make_envelope` draws them all into a directory; ``agility envelope`` is its
 command line. Point metrics are evaluated on (altitude, Mach) grids in one vectorised
@@ -15,7 +16,7 @@ from agility_sim.aircraft import Aircraft
 from agility_sim.errors import AgilityError, InputRangeError
 from agility_sim.units import FT_M
 
-from agility_metrics.envelope import point_charts, trajectory_charts
+from agility_metrics.envelope import model_charts, point_charts, trajectory_charts
 from agility_metrics.grids import DEFAULT_ALT_FT, DEFAULT_MACH  # noqa: E402
 
 FIXED_G_CONTOURS = (3.0, 5.0, 7.0, 9.0)
@@ -68,6 +69,7 @@ def make_envelope(ac: Aircraft, out_dir: str | Path, alt_ft: Sequence[float] = D
         point_charts.mcatee_map_chart(ac, out, a, m),
         point_charts.doghouse_chart(ac, out, h, line),
         point_charts.dst_chart(ac, out, h),
+        *model_charts.model_charts(ac, out),
     ]
     if trajectories:
         grid = trajectory_charts.fly_combat_cycles(ac, a, m, progress, controls)
