@@ -61,8 +61,13 @@ def _value(rows, **match) -> dict[str, str]:
 
 
 def test_every_chart_is_a_png_with_a_csv(charts):
+    from agility_metrics.study.figure_list import FIGURES
+
     out, paths = charts
     assert sorted(p.stem for p in paths) == sorted(CHARTS)
+    # every envelope chart named in the thesis's list of figures is drawn
+    named = {o.split(":", 1)[1] for f in FIGURES for o in f.ours if o.startswith("envelope:")}
+    assert named <= set(CHARTS)
     for stem in CHARTS:
         png = out / f"{stem}.png"
         assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" and png.stat().st_size > 10000

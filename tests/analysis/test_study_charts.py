@@ -59,3 +59,24 @@ def test_chart_files_and_applicable_column(tmp_path):
     f, o, t = next(p for p in pairs if p[0].number == 79)
     png = draw_figure(f, o, t, tmp_path / "charts" / "figure_79.png")
     assert png.stat().st_size > 10_000 and png.read_bytes()[:4] == b"\x89PNG"
+
+
+def test_thesis_list_of_figures_against_what_is_drawn():
+    from agility_metrics.study.figure_list import FIGURES, KINDS, chart_count
+
+    assert [f.number for f in FIGURES] == list(range(1, 90))
+    assert all(f.kind in KINDS for f in FIGURES)
+    drawn, charts = chart_count()
+    assert (drawn, charts) == (68, 69)  # Fig. 20 (pitch-capture time) is not drawn
+    # every study file named is one that the report writes: Figs. 50-51 and 52-89
+    study = {o.split(":", 1)[1] for f in FIGURES for o in f.ours if o.startswith("study:")}
+    assert study == {f"figure_{n:02d}" for n in [50, 51, *(f.number for f in figures())]}
+
+
+def test_figures_50_and_51_drawn(tmp_path):
+    from agility_metrics.study.charts import draw_parametric
+    from agility_metrics.study.layout import thesis_series
+
+    a, b = draw_parametric(thesis_series, thesis_series, tmp_path / "f50.png",
+                           tmp_path / "f51.png")
+    assert a.read_bytes()[:4] == b"\x89PNG" and b.stat().st_size > 10_000

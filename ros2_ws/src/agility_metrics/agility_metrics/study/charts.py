@@ -46,3 +46,54 @@ def draw_figure(fig: Figure, ours: list[Bar], thesis: list[Bar], path: Path,
     f.savefig(path, dpi=90)
     plt.close(f)
     return path
+
+
+def draw_parametric(series_ours, series_thesis, path_values: Path, path_pct: Path,
+                    table: int = 7, metric: str = "herbst_axial",
+                    label: str = "Herbst's axial agility at M 0.2728",
+                    units: str = "ft/s^3") -> tuple[Path, Path]:
+    """Figs. 50 and 51: a metric of Table ``table`` against the % design change of each mode
+    (Fig. 50), and its % change with the fit through the origin (Fig. 51, the method of
+    Fig. 33), ours beside the thesis's. ``series_*`` are :data:`layout.Series`."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    from agility_metrics.study.fit import fit_series, percent_change
+    from agility_metrics.study.thesis_tables import DESIGN_MODES, MODE_LABELS
+
+    figs = [plt.subplots(figsize=(7.5, 5.0)) for _ in range(2)]
+    for i, mode in enumerate(DESIGN_MODES):
+        color = f"C{i}"
+        for series, style, who in ((series_ours, "-o", "ours"), (series_thesis, "--s", "thesis")):
+            got = series(table, metric, mode)
+            if got is None:
+                continue
+            x, v = got
+            fv = [math.nan if a is None else a for a in v]
+            figs[0][1].plot(x, fv, style, color=color, ms=4, label=f"{MODE_LABELS[mode]} ({who})")
+            base = v[list(x).index(0.0)]
+            y = [math.nan if a is None else a for a in percent_change(v, base)]
+            a = fit_series(x, v).slope
+            figs[1][1].plot(x, y, style.replace("-", "") if who == "ours" else "s",
+                            color=color, ms=4, mfc="none" if who == "thesis" else color)
+            figs[1][1].plot([x[0], x[-1]], [a * x[0], a * x[-1]], style[:-1] if who == "ours"
+                            else "--", color=color, lw=1.0,
+                            label=f"{MODE_LABELS[mode]} ({who}): a = {a:.3f}")
+    name = label
+    for (f, ax), ylab, title, path in (
+            (figs[0], f"{name} [{units}]", f"Figure 50 format: {name}, Table {table}",
+             path_values),
+            (figs[1], f"% change in {name}", f"Figure 51 format: {name} % change and the fit "
+             "through the origin", path_pct)):
+        ax.set_xlabel("% change in the design parameter")
+        ax.set_ylabel(ylab)
+        ax.set_title(title, fontsize=9)
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=6)
+        f.tight_layout()
+        path.parent.mkdir(parents=True, exist_ok=True)
+        f.savefig(path, dpi=90)
+        plt.close(f)
+    return path_values, path_pct

@@ -23,6 +23,8 @@ from agility_metrics.study.correlate import (
     figure_bars,
     figures,
 )
+from agility_metrics.study.figure_list import FIGURES as FIGURE_LIST
+from agility_metrics.study.figure_list import chart_count
 from agility_metrics.study.fit import Fit, fit_series, signs_agree
 from agility_metrics.study.layout import SlopeKey, slope_tables, thesis_series
 from agility_metrics.study.results import ResultSet
@@ -137,6 +139,7 @@ class Summary:
     composite: list[dict] = field(default_factory=list)
     reconstructed_cells: list[dict] = field(default_factory=list)
     mitchell: list[dict] = field(default_factory=list)  #: T_steer, T_roll per trajectory
+    figures: dict = field(default_factory=dict)  #: the thesis's chart formats we draw
 
     @property
     def sign_fraction(self) -> float:
@@ -154,7 +157,7 @@ class Summary:
                 "thesis_inconsistent": self.thesis_inconsistent,
                 "slopes": self.slopes, "far_slopes": self.far_slopes,
                 "composite": self.composite, "reconstructed_cells": self.reconstructed_cells,
-                "mitchell": self.mitchell}
+                "mitchell": self.mitchell, "figures": self.figures}
 
 
 #: what the Mach of Table 13's TA maximum shows (tests/test_study_compare.py computes it)
@@ -463,7 +466,13 @@ def build_report(res: ResultSet, out: str | Path, charts: bool = True) -> Summar
             r["diff_reconstructed_pct"] = diff_pct(r["ours"], r["reconstructed"])
     s.thesis_inconsistent = thesis_consistency()
     s.mitchell = mitchell_rows(res)
+    s.figures = figure_summary()
     write_correlation(figure_pairs(ours), out, charts)
+    if charts:
+        from agility_metrics.study.charts import draw_parametric
+
+        draw_parametric(res.series, thesis_series, out / "charts" / "figure_50.png",
+                        out / "charts" / "figure_51.png")
     (out / "summary.json").write_text(json.dumps(s.to_json(), indent=1, default=str))
     (out / "report.md").write_text(report_markdown(res, s))
     return s
@@ -529,6 +538,14 @@ def magnitude_markdown(s: Summary) -> list[str]:
     return lines
 
 
+def figure_summary() -> dict:
+    """The thesis's list of figures against the charts drawn (study.figure_list)."""
+    drawn, charts = chart_count()
+    return {"drawn": drawn, "charts": charts,
+            "diagrams": sum(f.kind == "diagram" for f in FIGURE_LIST),
+            "not_drawn": [f.number for f in FIGURE_LIST if f.kind == "chart" and not f.ours]}
+
+
 def mitchell_rows(res: ResultSet) -> list[dict]:
     """Mitchell's T_steer and T_roll at each trajectory's initial condition (baseline
     design): named outputs, which the thesis defines (Ch. I) but does not tabulate."""
@@ -581,7 +598,12 @@ def report_markdown(res: ResultSet, s: Summary) -> str:
              f"{s.missing_slopes}.",
              *_magnitude_targets(s),
              f"- Baseline trajectory outputs within {100 * BASELINE_TOLERANCE:.0f} %: "
-             f"**{s.baseline_within}/{s.baseline_cells}**.", "",
+             f"**{s.baseline_within}/{s.baseline_cells}**.",
+             f"- Chart formats of the thesis's list of figures drawn: "
+             f"**{s.figures['drawn']}/{s.figures['charts']}** (this report's Figs. 50-89 and "
+             f"`agility envelope`; not drawn: "
+             f"{', '.join(f'Fig. {n}' for n in s.figures['not_drawn']) or 'none'}; the other "
+             f"{s.figures['diagrams']} figures are diagrams).", "",
              "| Table | Slopes compared | Signs agree |", "|---|---|---|"]
     for n, (tot, ok) in sorted(s.sign_by_table.items()):
         lines.append(f"| {n} | {tot} | {ok} ({100 * ok / tot:.0f} %) |")
