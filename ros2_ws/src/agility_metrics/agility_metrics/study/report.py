@@ -26,7 +26,12 @@ from agility_metrics.study.correlate import (
 from agility_metrics.study.figure_list import FIGURES as FIGURE_LIST
 from agility_metrics.study.figure_list import chart_count
 from agility_metrics.study.fit import Fit, fit_series, signs_agree
-from agility_metrics.study.layout import SlopeKey, slope_tables, thesis_series
+from agility_metrics.study.layout import (
+    SlopeKey,
+    slope_tables,
+    thesis_series,
+    thesis_series_view,
+)
 from agility_metrics.study.results import ResultSet
 from agility_metrics.study.settings import ALL_SETTINGS, TRAJECTORIES
 from agility_metrics.study.tables import (
@@ -45,6 +50,7 @@ from agility_metrics.study.thesis_tables import (
     SLOPE_TABLE_OF_TRAJECTORY,
     TABLES,
     reconstructions,
+    thesis_slope,
     thesis_table,
 )
 
@@ -112,7 +118,9 @@ KNOWN_DIFFERENCES = (
      "is undefined for it here; the thesis printed one anyway."),
     ("Table 6, trajectory 3 pitch rows",
      "The thesis's 1-s and 5-s rows are swapped (Table 31's 1-s values fit to -2.263), and "
-     "its power-rate column repeats the g-onset column; we follow its layout."),
+     "its power-rate column repeats the g-onset column; we follow its layout, compare "
+     "against the printed and the reconstructed (unswapped) cells, and count the repeated "
+     "cells once where the counts say 'without duplicates'."),
 )
 
 
@@ -350,12 +358,13 @@ def compare_reconstructed(res: ResultSet, s: Summary) -> None:
             "diff_reconstructed_pct": diff_pct(ours, rc.value)})
 
 
-def thesis_consistency() -> list[dict]:
-    """Slopes of Tables 3-6 that do not recompute from the thesis's own Appendix B (2 %)."""
-    rec = slope_tables(thesis_series)
+def thesis_consistency(view: str = "printed") -> list[dict]:
+    """Slopes of Tables 3-6 that do not recompute from the thesis's own Appendix B (2 %),
+    both read in ``view``."""
+    rec = slope_tables(thesis_series_view(view))
     out = []
     for (n, key, c), f in rec.items():
-        v = thesis_slope_value(n, key, c)
+        v = thesis_slope(n, key, c, view)
         if v is None:
             continue
         if abs(f.slope - v) > max(0.006, 0.02 * abs(v)):
@@ -643,6 +652,11 @@ def report_markdown(res: ResultSet, s: Summary) -> str:
     for d in s.thesis_inconsistent:
         lines.append(f"- Table {d['table']}, {d['key']} / {d['column']}: printed "
                      f"{d['printed']}, recomputed {d['recomputed']}")
+    left = thesis_consistency("reconstructed")
+    lines += ["", f"With the reconstructed cells (both the slopes and their tables), "
+              f"{len(left)} differ: " + "; ".join(
+                  f"Table {d['table']} {d['key']} / {d['column']} ({d['printed']} vs "
+                  f"{d['recomputed']})" for d in left) + "."]
     if s.failed:
         lines += ["", "## Failed runs", "", *[f"- {f}" for f in s.failed]]
     lines += ["", "## Columns of Table 6", "",
