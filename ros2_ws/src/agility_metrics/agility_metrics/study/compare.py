@@ -19,6 +19,9 @@ from agility_metrics.study.fit import ZERO_SLOPE, Fit, signs_agree
 from agility_metrics.study.layout import SlopeKey
 from agility_metrics.study.thesis_tables import VIEWS, duplicate_cells, thesis_table
 
+#: the study's targets: slope signs agreeing, baseline trajectory outputs within a tolerance
+SIGN_TARGET = 0.80
+BASELINE_TOLERANCE = 0.10
 #: relative bands of the magnitude comparison
 MAGNITUDE_BANDS = (0.25, 0.50)
 #: the magnitude goal: this share of the non-trivial slopes within the first band
