@@ -70,11 +70,12 @@ def main(argv: list[str] | None = None) -> int:
     if args.quick:
         args.repeat, args.runs = 1, 1
 
+    from agility_metrics.bag.topics import STATE
     from agility_metrics.reduction import ReduceOptions, reduce_inputs
     from agility_metrics.reduction.bag_reader import read_bag
     from agility_metrics.reduction.cdr import decode_columns
-    from agility_metrics.reduction.channels import CHANNELS
     from agility_metrics.reduction.report import write_report
+    from agility_sim.channels import CHANNELS
 
     print(f"bench_reduce: {platform.processor() or platform.machine()}, "
           f"Python {sys.version.split()[0]}")
@@ -94,7 +95,7 @@ def main(argv: list[str] | None = None) -> int:
 
         def scan_decode():
             b = read_bag(bag)
-            t = b.topics["/aircraft_state"]
+            t = b.topics[STATE.name]
             decode_columns(b.fielddefs, t.msgtype, t.raws, [*CHANNELS, "header.stamp"])
 
         t_scan = _best(lambda: read_bag(bag), args.runs)

@@ -85,8 +85,10 @@ def main() -> int:
 
         if not args.skip_graph:
             gspecs = specs if args.graph_full else rng.sample(specs, min(args.graph_sample, n))
+            from agility_graph.study_run import fly_spec
+
             gout, t_graph = _timed(run_matrix, gspecs, work / "graph", jobs=args.jobs,
-                                   headless=False)
+                                   headless=False, fly_graph=fly_spec)
             ok = [o for o in gout if o.status == "completed"]
             bad = [o for o in gout if o.status != "completed"]
             per_run = sum(o.wall_s for o in ok) / max(1, len(ok))

@@ -21,10 +21,13 @@ from agility_metrics.point_metrics import point_metrics
 from agility_sim.aircraft import load_aircraft
 from agility_sim.errors import InputRangeError
 from agility_sim.maneuvers import build_maneuver, fly
+from agility_sim.units import DEG_RAD as DEG
+from agility_sim.units import FT_M as FT
+from agility_sim.units import KT_MPS
+
+pytestmark = pytest.mark.slow
 
 AGILITY = pathlib.Path(__file__).resolve().parents[2] / "agility"
-FT = 0.3048
-DEG = math.pi / 180.0
 ALTS = (5000.0, 10000.0, 20000.0)
 MACHS = (0.3, 0.5, 0.7, 0.9)
 CHARTS = ("herbst_mach", "torsional_agility_mach", "ps_torsional_agility",
@@ -93,9 +96,9 @@ def test_maps_agree_with_agility_point(f99a, charts):
                                                          rel=1e-9)
             r = _value(mc, altitude_ft=alt, mach=mach)
             assert float(r["accel_1g_kcas_s"]) == pytest.approx(
-                float(d["mcatee_accel_1g_kcas_s"]), rel=1e-9)
+                float(d["mcatee_accel_1g_mps2"]) / KT_MPS, rel=1e-9)
             assert float(r["bleed_max_g_kcas_s"]) == pytest.approx(
-                float(d["mcatee_bleed_rate_kcas_s"]), rel=1e-9)
+                float(d["mcatee_bleed_rate_mps2"]) / KT_MPS, rel=1e-9)
 
 
 def test_line_charts_agree_with_agility_point(f99a, charts):

@@ -7,6 +7,8 @@ import pytest
 from agility_metrics.reduction import reduce_inputs, synth
 from agility_metrics.reduction.detect import detect, runs
 
+pytestmark = pytest.mark.slow
+
 MANEUVERS = ["combat_cycle", "loaded_roll", "power_transition", "pitch_capture",
              "vertical_loop", "scissors", "max_accel", "level_turn"]
 

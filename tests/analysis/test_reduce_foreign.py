@@ -14,6 +14,8 @@ from agility_metrics.reduction.channel_map import parse_channel_map
 from agility_metrics.reduction.errors import ChannelMapError
 from agility_metrics.reduction.reduce import ReduceOptions
 
+pytestmark = pytest.mark.slow
+
 ROOT = Path(__file__).resolve().parents[2]
 EXAMPLES = ROOT / "ros2_ws/src/agility_metrics/agility_metrics/reduction/examples"
 AGILITY = ROOT / "agility"

@@ -8,6 +8,7 @@ import tempfile
 from pathlib import Path
 
 import numpy as np
+import pytest
 from agility_metrics.reduction import reduce_input, synth
 from agility_metrics.reduction.bag_reader import read_bag
 from agility_metrics.reduction.cdr import decode_columns
@@ -16,6 +17,8 @@ from agility_metrics.reduction.errors import ChannelMapError
 from agility_metrics.reduction.reduce import ReduceOptions
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
+
+pytestmark = pytest.mark.slow
 
 SETTINGS = settings(max_examples=40, deadline=None, derandomize=True,
                     suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large])

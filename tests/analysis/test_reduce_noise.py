@@ -35,6 +35,8 @@ from __future__ import annotations
 import pytest
 from agility_metrics.reduction import reduce_inputs, synth
 
+pytestmark = pytest.mark.slow
+
 TOLERANCES = {
     "combat_cycle": {"dt_m_s": 0.01, "turn_time_s": 0.01, "v_over_vc": 0.01,
                      "combat_cycle_time_s": 0.01, "energy_agility_m_s": 0.05,

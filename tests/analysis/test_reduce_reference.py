@@ -56,6 +56,7 @@ def card_bag(tmp_path_factory) -> Path:
     return synth.write_project_bag(tmp_path_factory.mktemp("card") / "card", runs)
 
 
+@pytest.mark.slow
 def test_card_bag_reduces_to_the_live_metrics(card_bag):
     red = reduce_inputs([card_bag])
     inp = red.inputs[0]
@@ -86,6 +87,7 @@ def test_reference_bag_reduces_to_the_live_metrics(bag):
         assert row["verdict"] == "agrees", row
 
 
+@pytest.mark.slow
 def test_events_are_not_needed(tmp_path):
     """Without the event topic the same test points and metrics come out."""
     h, ev, params = synth.flight("combat_cycle")

@@ -12,8 +12,11 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from agility_metrics.bag import topics
 from agility_metrics.reduction import reduce_inputs, synth
 from agility_metrics.reduction.errors import UnreadableError
+
+pytestmark = pytest.mark.slow
 
 ROOT = Path(__file__).resolve().parents[2]
 AGILITY = ROOT / "agility"
@@ -119,7 +122,7 @@ def test_header_only_bag_is_a_one_line_error(tmp_path, runs, cli):
 # ---- gaps, duplicates, order ----------------------------------------------------------
 def test_gap_is_flagged_and_invalidates_what_it_touches(runs, tmp_path):
     def drop(msgs):  # 0.3 s of state missing in the middle of the combat cycle's turn
-        return [m for m in msgs if not (m[0] == "/aircraft_state" and 5.0e9 <= m[1] < 5.3e9)]
+        return [m for m in msgs if not (m[0] == topics.STATE.name and 5.0e9 <= m[1] < 5.3e9)]
 
     bag = synth.write_project_bag(tmp_path / "gap", runs[:1], mutate=drop)
     inp = reduce_inputs([bag]).inputs[0]
@@ -139,7 +142,7 @@ def test_duplicated_and_out_of_order_messages(runs, clean, tmp_path):
         out = []
         for m in msgs:
             out.append(m)
-            if m[0] == "/aircraft_state" and rng.random() < 0.05:
+            if m[0] == topics.STATE.name and rng.random() < 0.05:
                 out.append(m)  # duplicated (a QoS re-delivery)
         for i in range(0, len(out) - 8, 8):  # shuffled in blocks of 8 (multi-writer)
             block = out[i:i + 8]
@@ -172,7 +175,7 @@ def test_unknown_state_type_is_a_one_line_error(tmp_path, runs, cli):
 
     bag = tmp_path / "unknown"
     with Writer(bag, version=9, storage_plugin=StoragePlugin.MCAP) as w:
-        c = w.add_connection("/aircraft_state", "agility_msgs/msg/AircraftState", msgdef="",
+        c = w.add_connection(topics.STATE.name, "agility_msgs/msg/AircraftState", msgdef="",
                              rihs01="RIHS01_" + "0" * 64)
         for k in range(50):
             w.write(c, k * 10_000_000, b"\x00\x01\x00\x00" + bytes(64))

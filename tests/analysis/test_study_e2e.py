@@ -18,6 +18,8 @@ from agility_metrics.study.report import build_report
 from agility_metrics.study.thesis_tables import thesis_table
 from conftest import AGILITY
 
+pytestmark = pytest.mark.slow
+
 
 def test_full_matrix_has_every_cell_of_the_thesis():
     specs = build_matrix()

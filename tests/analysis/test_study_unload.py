@@ -18,8 +18,10 @@ from agility_metrics.study.settings import CONTROL_SETTINGS
 from agility_metrics.trajectory import trajectory_outputs
 from agility_sim.aircraft import load_aircraft
 from agility_sim.maneuvers import build_maneuver, fly
+from agility_sim.units import FT_M as FT
 
-FT = 0.3048
+pytestmark = pytest.mark.slow
+
 #: Table 28's baselines: down-range [ft], gamma_final [deg], time [s], altitude [ft], E ratio
 TABLE_28 = {"g_onset": (1809.0, -11.4, 4.8, 9916.0, 1.20),
             "power_time": (2128.5, -21.3, 6.2, 9656.0, 1.18)}

@@ -13,6 +13,8 @@ from pathlib import Path
 import pytest
 from support.graph import assert_history_equal, assert_metrics_agree, headless
 
+pytestmark = [pytest.mark.graph, pytest.mark.slow]
+
 REFERENCE = Path(__file__).resolve().parents[2] / "bags" / "reference" / "loaded_roll"
 
 
@@ -31,8 +33,8 @@ def test_reference_bag_is_small_and_complete(recorded):
 
 
 def test_replay_of_reference_bag_recomputes_the_recorded_metrics(recorded):
+    from agility_graph.convert import results_from_msgs
     from agility_graph.launcher import replay
-    from agility_graph.metric_convert import results_from_msgs
 
     result = replay(REFERENCE, rate=0.0)
     assert result.ok, (result.crashes, result.missing)
@@ -47,7 +49,7 @@ def test_reference_bag_matches_todays_core(recorded):
     except AssertionError as exc:
         pytest.fail(f"the core changed since the reference bag was recorded; record it again "
                     f"(bags/reference/README.md): {exc}")
-    from agility_graph.metric_convert import results_from_msgs
+    from agility_graph.convert import results_from_msgs
 
     live = results_from_msgs(m for node in recorded.metrics.values() for m in node)
     assert_metrics_agree(expected, live, "reference bag vs headless")

@@ -18,6 +18,8 @@ import numpy as np
 import pytest
 from support.graph import assert_history_equal, card_run, env
 
+pytestmark = [pytest.mark.graph, pytest.mark.slow]
+
 REFERENCE = Path(__file__).resolve().parents[2] / "bags" / "reference" / "loaded_roll"
 
 
@@ -147,7 +149,7 @@ def _states_mcap(bag: Path) -> list:
 
 
 def _history(states, index: int) -> dict:
-    from agility_graph.convert import as_flown
+    from agility_sim.events import as_flown
     from agility_sim.sim import Outputs
 
     mine = as_flown([s for s in states if s.maneuver_index == index])

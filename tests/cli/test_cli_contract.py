@@ -28,6 +28,8 @@ import yaml
 from agility_sim.aircraft import BUNDLED_DIR
 from agility_sim.maneuvers import MANEUVERS
 
+pytestmark = pytest.mark.slow
+
 AGILITY = pathlib.Path(__file__).resolve().parents[2] / "agility"
 F99A = yaml.safe_load((BUNDLED_DIR / "f99a.yaml").read_text())
 

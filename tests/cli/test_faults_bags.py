@@ -12,6 +12,8 @@ from pathlib import Path
 import pytest
 from support.graph import AGILITY, env
 
+pytestmark = pytest.mark.slow
+
 REFERENCE = Path(__file__).resolve().parents[2] / "bags" / "reference" / "loaded_roll"
 
 

@@ -12,6 +12,7 @@ import numpy as np
 import pytest
 from agility_sim.atmosphere import atmosphere, calibrated_airspeed, cas_to_mach
 from agility_sim.errors import InputRangeError
+from agility_sim.units import KT_MPS as KT
 
 # altitude [m]: (T [K], p [Pa], rho [kg/m^3], a [m/s]); US Standard Atmosphere 1976.
 TABLE_1976 = {
@@ -33,7 +34,6 @@ ALT_10K_GEOPOTENTIAL_M = 3048.0 * 6356766.0 / (6356766.0 - 3048.0)
 T_10K, P_10K = 268.34, 1455.3 * 47.880259
 RHO_10K, A_10K = 0.0017553 * 515.37882, 1077.4 * 0.3048
 
-KT = 1852.0 / 3600.0  # one knot [m/s]
 
 
 def _check(atm, t, p, rho, a, rel=1e-4):

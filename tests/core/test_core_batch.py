@@ -12,11 +12,13 @@ from dataclasses import dataclass
 import numpy as np
 import pytest
 from agility_sim.aircraft import load_aircraft
+from agility_sim.events import EventKind
 from agility_sim.maneuvers import build_maneuver, fly
 from agility_sim.maneuvers import laws as L
 from agility_sim.maneuvers.library import COMMON_PARAMS, Initial, Maneuver
-from agility_sim.maneuvers.runner import EVENT_END
 from agility_sim.units import DEG_RAD
+
+pytestmark = pytest.mark.slow
 
 MACHS = np.array([0.3, 0.4, 0.55, 0.7, 0.85])
 ALTS_FT = np.array([5000.0, 10000.0, 15000.0, 10000.0, 20000.0])
@@ -94,7 +96,7 @@ def test_segment_changes_at_different_times(f99a, seconds_per_mach):
     # and the timing is the one designed: 'a' for seconds_per_mach x M, then the 0.3 s hold
     # of 'b' (captured at once: wings level), then 0.05 s of 'c'
     for i, m in enumerate(machs):
-        ends = [e.time_s for e in batch.events_of(i) if e.event == EVENT_END]
+        ends = [e.time_s for e in batch.events_of(i) if e.event == EventKind.END]
         assert ends == [pytest.approx(seconds_per_mach * m + 0.3 + 0.05, abs=1e-9)]
 
 

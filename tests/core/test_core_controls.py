@@ -7,8 +7,6 @@ speed-brake travel 1 s. Expected times are worked out here from those numbers.
 
 from __future__ import annotations
 
-import math
-
 import numpy as np
 import pytest
 from agility_sim.aircraft import load_aircraft
@@ -25,8 +23,8 @@ from agility_sim.state import (
     Design,
     make_commands,
 )
+from agility_sim.units import DEG_RAD as DEG
 
-DEG = math.pi / 180.0
 ALT_M = 3048.0
 DT = 0.01
 
@@ -164,6 +162,7 @@ MANEUVER_MACHS = np.array([0.3, 0.55, 0.8])
 
 @pytest.mark.parametrize("name", ["combat_cycle", "vertical_loop", "scissors", "loaded_roll",
                                   "pitch_capture"])
+@pytest.mark.slow
 def test_load_factor_never_exceeds_available(f99a, name):
     """Along every recorded step, N_z = L/W <= C_Lmax q S / W (C_L <= C_Lmax(M)) and the
     normal load factor (L + T sin(alpha))/W within [n_min, n_max]: also while the speed

@@ -27,9 +27,9 @@ from agility_sim.state import (
     FLAG_MACH_LIMIT,
     make_commands,
 )
+from agility_sim.units import DEG_RAD as DEG
 
 AGILITY = pathlib.Path(__file__).resolve().parents[2] / "agility"
-DEG = math.pi / 180.0
 
 
 @pytest.fixture(scope="module")
@@ -121,6 +121,7 @@ def _fly_json(args):
     return proc.returncode, json.loads(proc.stdout)
 
 
+@pytest.mark.slow
 def test_cli_mach_limit(tmp_path):
     """An aircraft with a Mach limit of 0.85 accelerating from M 0.8 (max_accel)."""
     data = yaml.safe_load((BUNDLED_DIR / "f99a.yaml").read_text())
@@ -134,6 +135,7 @@ def test_cli_mach_limit(tmp_path):
     assert 0.84 < d["trajectory"]["mach"] < 0.85
 
 
+@pytest.mark.slow
 def test_cli_ground(tmp_path):
     """A -60 deg pitch capture from 1,000 ft reaches the ground. The time history keeps one
     row per step: the last is the last valid state, carrying the end flags."""

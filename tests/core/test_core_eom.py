@@ -18,8 +18,8 @@ from agility_sim.aircraft import load_aircraft
 from agility_sim.maneuvers import build_maneuver, fly
 from agility_sim.sim import Simulation
 from agility_sim.state import make_commands
+from agility_sim.units import G0_MPS2 as G
 
-G = 9.80665
 ALT_M = 3048.0
 
 
@@ -104,6 +104,7 @@ def _trapezoid_check(h, n_max, rel=2e-4, abs_=5e-3):
 
 @pytest.mark.parametrize("name", ["vertical_loop", "max_accel", "combat_cycle",
                                   "power_transition"])
+@pytest.mark.slow
 def test_energy_rate_equals_specific_excess_power(f99a, name):
     run = fly(build_maneuver(name), f99a)
     assert run.completed
@@ -119,6 +120,7 @@ TRIM_ALT_M = np.array([3048.0, 3048.0, 9000.0, 9000.0])
 TRIM_MACHS = np.array([1.0, 1.5, 0.45, 2.0])
 
 
+@pytest.mark.slow
 def test_trim_level_is_an_equilibrium(no_fuel):
     """Trimmed at four conditions (one batch): T cos(alpha) = D, L + T sin(alpha) = W; then
     30 s with commands that hold the inputs keep V, h and gamma."""
@@ -141,6 +143,7 @@ def test_trim_level_is_an_equilibrium(no_fuel):
     np.testing.assert_allclose(state.north_m, 30.0 * v0, rtol=1e-9)
 
 
+@pytest.mark.slow
 def test_trim_level_holds_while_burning_fuel(f99a):
     """With fuel flow the aircraft gets lighter; with N_z held it drifts only slowly."""
     sim = Simulation(f99a)

@@ -18,11 +18,12 @@ import numpy as np
 import pytest
 from agility_metrics.point import point_performance
 from agility_sim.aircraft import load_aircraft
+from agility_sim.units import DEG_RAD as DEG
+from agility_sim.units import FT_M as FT
+from agility_sim.units import G0_MPS2
+from agility_sim.units import KT_MPS as KT
 
 AGILITY = pathlib.Path(__file__).resolve().parents[2] / "agility"
-FT = 0.3048
-KT = 1852.0 / 3600.0
-DEG = math.pi / 180.0
 ALT_M = 10000.0 * FT
 
 # Mach: (ITR deg/s, 1-g acceleration KCAS/s, max-g bleed KCAS/s, n available,
@@ -67,7 +68,7 @@ def test_targets_library(f99a, mach):
     v = mach * 1077.4 * FT
     n = pp.load_factor_available
     assert pp.turn_rate_instantaneous_rad_s == pytest.approx(
-        9.80665 * math.sqrt(n * n - 1.0) / v, rel=2e-4)
+        G0_MPS2 * math.sqrt(n * n - 1.0) / v, rel=2e-4)
 
 
 def test_targets_library_vectorised(f99a):
@@ -110,6 +111,7 @@ CLI_KEYS = ("corner_mach", "load_factor_available", "turn_rate_instantaneous_rad
             "cas_rate_max_g_mps2")
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("mach", sorted(TARGETS))
 def test_targets_cli(mach):
     itr, accel, bleed, _, dcas_dtas = TARGETS[mach]
@@ -124,9 +126,10 @@ def test_targets_cli(mach):
     # P_s (1 g) = V dV/dt / g, with dV/dt from the CAS rate and METRICS.md's dV_CAS/dV
     v = mach * 1077.4 * FT
     dv_dt = d["cas_rate_1g_mps2"] / dcas_dtas
-    assert d["specific_excess_power_mps"] == pytest.approx(v * dv_dt / 9.80665, rel=1e-3)
+    assert d["specific_excess_power_mps"] == pytest.approx(v * dv_dt / G0_MPS2, rel=1e-3)
 
 
+@pytest.mark.slow
 def test_corner_cli():
     d = _point_json(CORNER_MACH)
     assert d["corner_mach"] == pytest.approx(CORNER_MACH, rel=0.01)

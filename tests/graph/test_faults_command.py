@@ -12,6 +12,8 @@ import numpy as np
 import pytest
 from support.graph import TMP, env
 
+pytestmark = [pytest.mark.graph, pytest.mark.slow]
+
 REJECTED = 16
 
 

@@ -20,6 +20,8 @@ from support.graph import (
     no_children_left,
 )
 
+pytestmark = [pytest.mark.graph, pytest.mark.slow]
+
 
 def _card(*names):
     from agility_sim.card import CardEntry
@@ -135,8 +137,8 @@ def test_replay_of_truncated_bag_is_one_line_exit_2(killed_recorder):
 
 # ---- a metric node is killed and respawned -------------------------------------------------
 def test_killed_metric_node_resumes_with_the_next_maneuver():
+    from agility_graph.convert import results_from_msgs
     from agility_graph.launcher import run_card
-    from agility_graph.metric_convert import results_from_msgs
 
     bag = TMP / "metric-restart"
     hook, on_event, box = _kill_on("roll", "metric_ta")

@@ -11,6 +11,7 @@ from __future__ import annotations
 import json
 
 import pytest
+from agility_sim.events import EventKind
 from support.graph import (
     assert_history_equal,
     assert_metrics_agree,
@@ -21,6 +22,8 @@ from support.graph import (
     library_card,
     no_children_left,
 )
+
+pytestmark = [pytest.mark.graph, pytest.mark.slow]
 
 ENTRIES = library_card()
 CARD = [e.name for e in ENTRIES]
@@ -64,18 +67,18 @@ def test_graph_reproduces_the_headless_run(records, index):
 
 @pytest.mark.parametrize("index", range(len(CARD)), ids=IDS)
 def test_live_metrics_agree_with_headless(run, index):
-    from agility_graph.metric_convert import results_from_msgs
+    from agility_graph.convert import results_from_msgs
 
     result, _ = run
     _, _, expected = headless_of(ENTRIES[index])
-    assert result.completed(index) or any(e.event == 4 for e in result.events[index])
+    assert result.completed(index) or any(e.event == EventKind.ABORT for e in result.events[index])
     live = results_from_msgs(result.metrics(index).values())
     assert_metrics_agree(expected, live, f"live {CARD[index]}")
 
 
 @pytest.mark.parametrize("index", range(len(CARD)), ids=IDS)
 def test_replayed_metrics_agree_with_headless(index):
-    from agility_graph.metric_convert import results_from_msgs
+    from agility_graph.convert import results_from_msgs
 
     rep = card_replay()
     assert rep.ok, f"replay failed: {rep.crashes} {rep.missing}"
@@ -96,7 +99,7 @@ def test_a_run_ended_by_a_limit_is_flown_like_headless(run, records):
     """The dive ends on the ground: ABORT, and the flagged last state is in the history."""
     result, _ = run
     i = len(CARD) - 1
-    ends = [e for e in result.events[i] if e.event == 4]
+    ends = [e for e in result.events[i] if e.event == EventKind.ABORT]
     assert ends and ends[0].reason == "ground reached"
     assert int(records[i].history["flags"][-1]) & 128  # FLAG_GROUND
 

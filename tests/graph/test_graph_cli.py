@@ -11,6 +11,8 @@ import subprocess
 import pytest
 from support.graph import AGILITY, TMP, assert_json_metrics_agree, env
 
+pytestmark = [pytest.mark.graph, pytest.mark.slow]
+
 MANEUVER = "loaded_roll"
 
 

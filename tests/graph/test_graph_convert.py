@@ -81,7 +81,7 @@ def test_the_pilot_gives_the_same_command_from_a_message(flown):
 
 
 def test_metric_round_trip_is_exact():
-    from agility_graph.metric_convert import metric_msg, result_from_msg
+    from agility_graph.convert import metric_msg, result_from_msg
     from agility_metrics.maneuver_metrics import MetricResult
     from agility_msgs.msg import AgilityMetric
 

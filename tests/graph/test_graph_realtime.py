@@ -7,7 +7,10 @@ from __future__ import annotations
 
 import re
 
+import pytest
 from support.graph import TMP, assert_history_equal, headless
+
+pytestmark = [pytest.mark.graph, pytest.mark.slow]
 
 
 def test_realtime_run_completes_and_reports_its_jitter():

@@ -17,6 +17,8 @@ from agility_metrics.study.records import read_record
 from agility_metrics.trajectory import trajectory_outputs
 from conftest import AGILITY
 
+pytestmark = [pytest.mark.graph, pytest.mark.slow]
+
 RUNS = ("t3-baseline", "t3-tw_w_fixed+05")
 
 

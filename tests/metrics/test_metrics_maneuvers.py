@@ -25,13 +25,16 @@ from agility_metrics.maneuver_metrics import (
 )
 from agility_metrics.point_metrics import axial_agility_point
 from agility_sim.aircraft import load_aircraft
+from agility_sim.events import EVENT_NAMES
 from agility_sim.maneuvers import MANEUVERS, build_maneuver, fly
 from agility_sim.maneuvers.library import PITCH_HOLD_MARGIN_S
-from agility_sim.maneuvers.runner import EVENT_NAMES
+from agility_sim.units import DEG_RAD as DEG
+from agility_sim.units import FT_M as FT
+from agility_sim.units import KT_MPS
+
+pytestmark = pytest.mark.slow
 
 AGILITY = pathlib.Path(__file__).resolve().parents[2] / "agility"
-DEG = math.pi / 180.0
-FT = 0.3048
 
 EXPECTED = {
     "combat_cycle": ("dt_m_s", "v_over_vc", "v_over_vc_90", "two_turn_pass",
@@ -208,7 +211,7 @@ def test_point_json_has_the_metric_keys():
     assert d["torsional_agility_sustained_rad_s2"] / DEG == pytest.approx(2.730, rel=0.05)
     assert d["axial_agility_mps2"] / FT == pytest.approx(605.4, rel=0.05)
     assert d["herbst_turn_rad_s2"] / DEG == pytest.approx(0.906, rel=0.02)
-    assert d["mcatee_bleed_rate_kcas_s"] == pytest.approx(-19.87, rel=0.05)
-    assert d["mcatee_accel_1g_kcas_s"] == pytest.approx(21.69, rel=0.05)
+    assert d["mcatee_bleed_rate_mps2"] / KT_MPS == pytest.approx(-19.87, rel=0.05)
+    assert d["mcatee_accel_1g_mps2"] / KT_MPS == pytest.approx(21.69, rel=0.05)
     assert d["mcatee_turn_rate_rad_s"] / DEG == pytest.approx(21.325, rel=0.01)
     assert "herbst_axial_mps3" in d and "herbst_pitch_rad_s2" in d

@@ -16,20 +16,23 @@ import pytest
 from agility_metrics.metrics import derivatives, dorn, eidetics, herbst, kalviste, mcatee
 from agility_metrics.metrics import events as ev
 from agility_metrics.metrics.result import MetricResult
+from agility_sim.units import DEG_RAD as DEG
+from agility_sim.units import FT_M as FT
+from agility_sim.units import G0_MPS2 as G
+from agility_sim.units import KT_MPS as KT
 
-G = 9.80665
-FT = 0.3048
-KT = 1852.0 / 3600.0
-DEG = math.pi / 180.0
 PKG = pathlib.Path(__file__).resolve().parents[2] / "ros2_ws/src/agility_metrics/agility_metrics"
 
 
 def test_metric_core_imports_neither_ros_nor_the_simulator():
+    """The metric functions need no simulator: of the core they read only its units."""
     for path in (PKG / "metrics").glob("*.py"):
         tree = ast.parse(path.read_text())
         names = [a.name for n in ast.walk(tree) if isinstance(n, ast.Import) for a in n.names]
         names += [n.module or "" for n in ast.walk(tree) if isinstance(n, ast.ImportFrom)]
         for name in names:
+            if name == "agility_sim.units":
+                continue
             assert not name.startswith(("rclpy", "agility_sim", "agility_msgs")), (path, name)
 
 
@@ -237,7 +240,7 @@ def test_eidetics_formulas_against_the_thesis_tables():
 def test_mcatee_cas_rate_hand_worked():
     """METRICS.md §6: 27.44 ft/s^2 TAS with dV_CAS/dV 0.8667 is 14.09 KCAS/s."""
     rate = mcatee.cas_rate(27.44 * FT, 0.8667)
-    assert float(mcatee.kcas_per_s(rate)) == pytest.approx(14.09, abs=0.01)
+    assert float(rate) / KT == pytest.approx(14.09, abs=0.01)
     assert float(mcatee.turn_rate_rad_s(1.82, 293.9 * FT)) / DEG == pytest.approx(9.55, abs=0.02)
     assert float(mcatee.acceleration_from_ps(349.0 * FT, 293.9 * FT)) / FT == pytest.approx(
         38.2, abs=0.1)

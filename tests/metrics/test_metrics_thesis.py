@@ -12,8 +12,6 @@ that did *not* enter any fit are checked as independent predictions.
 
 from __future__ import annotations
 
-import math
-
 import numpy as np
 import pytest
 from agility_metrics.maneuver_metrics import compute_maneuver_metrics, metric_context
@@ -27,9 +25,10 @@ from agility_metrics.point_metrics import (
 from agility_metrics.study.settings import KALVISTE_CONTROLS
 from agility_sim.aircraft import load_aircraft
 from agility_sim.maneuvers import build_maneuver, fly
+from agility_sim.units import DEG_RAD as DEG
+from agility_sim.units import FT_M as FT
+from agility_sim.units import KT_MPS
 
-FT = 0.3048
-DEG = math.pi / 180.0
 H = 10000.0 * FT
 MACHS = (0.2728, 0.4, 0.8)
 
@@ -213,12 +212,12 @@ def test_point_metrics_keys_and_mcatee(f99a):
     d = point_metrics(f99a, H, 0.4)
     for key in ("herbst_axial_mps3", "herbst_turn_rad_s2", "herbst_pitch_rad_s2",
                 "torsional_agility_rad_s2", "torsional_agility_sustained_rad_s2",
-                "axial_agility_mps2", "mcatee_turn_rate_rad_s", "mcatee_bleed_rate_kcas_s",
-                "mcatee_accel_1g_kcas_s"):
+                "axial_agility_mps2", "mcatee_turn_rate_rad_s", "mcatee_bleed_rate_mps2",
+                "mcatee_accel_1g_mps2"):
         assert np.isfinite(d[key]), key
     assert d["mcatee_turn_rate_rad_s"] / DEG == pytest.approx(16.20, rel=0.01)
-    assert d["mcatee_bleed_rate_kcas_s"] == pytest.approx(1.186, abs=0.06)
-    assert d["mcatee_accel_1g_kcas_s"] == pytest.approx(20.91, rel=0.01)
+    assert d["mcatee_bleed_rate_mps2"] / KT_MPS == pytest.approx(1.186, abs=0.06)
+    assert d["mcatee_accel_1g_mps2"] / KT_MPS == pytest.approx(20.91, rel=0.01)
 
 
 # ---- Kalviste and Dorn (Tables 14-19), one batched run ----------------------------------------
@@ -250,6 +249,7 @@ def _check(cycles, mach, key, index, rel, scale=1.0):
     assert value == pytest.approx(KALVISTE[mach][index], rel=rel), (key, mach, value)
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("mach", MACHS)
 def test_combat_cycle_time_tables_14_to_16(cycles, mach):
     _check(cycles, mach, "combat_cycle_time_s", 2, 0.10)
@@ -272,6 +272,7 @@ def test_energy_agility_and_a_lat_tables_17_to_19(cycles, mach):
     _check(cycles, mach, "a_lat_per_m2_s2", 5, 0.15, FT * FT)
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("mach", MACHS)
 def test_control_rate_limits_slow_the_cycle(cycles, limited_cycles, mach):
     """The aircraft's own roll and g-onset limits make every cycle longer; V/V_c stays within
@@ -298,6 +299,7 @@ def test_a_lat_is_exactly_inverse_dt_over_ea(cycles, mach):
 
 
 # ---- Eidetics pitch-rate proxies of trajectory 1 (Table 29) -------------------------------
+@pytest.mark.slow
 def test_pitch_rate_proxies_table_29(f99a):
     """The vertical loop at M 0.8 with the 10 g/s onset (Table 29's baseline, flown as
     Table 26): 30 deg over the mean pitch rate of the first 1 s and 5 s. The 1-s proxy is

@@ -44,9 +44,9 @@ def headless_of(entry):
 @functools.cache
 def headless(name: str, overrides: tuple = (), mach=None, altitude_ft=None, dt_s=0.01):
     """(history, events, metrics) of the headless core for one maneuver."""
-    from agility_graph.convert import event_dicts
     from agility_metrics.maneuver_metrics import compute_maneuver_metrics, metric_context
     from agility_sim.aircraft import load_aircraft
+    from agility_sim.events import event_dicts
     from agility_sim.maneuvers import build_maneuver, fly
 
     ac = load_aircraft("f99a")

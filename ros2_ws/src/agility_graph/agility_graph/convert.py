@@ -1,4 +1,5 @@
-"""Conversions between the core's named tuples and the agility_msgs messages (exact, SI).
+"""Conversions between the core's and the metric library's values and the agility_msgs
+messages (exact, SI).
 
 Every float travels as float64 and the flags as uint32, so a state rebuilt from a message
 equals the core's to the bit, and the graph reproduces the headless run exactly.
@@ -7,12 +8,13 @@ equals the core's to the bit, and the graph reproduces the headless run exactly.
 from __future__ import annotations
 
 import math
-from collections.abc import Iterable, Sequence
+from collections.abc import Iterable, Mapping, Sequence
 
 import numpy as np
-from agility_msgs.msg import AircraftState, ManeuverEvent, PilotCommand
-from agility_sim.maneuvers.runner import EVENT_ABORT, EVENT_NAMES, Event
-from agility_sim.sim import END_REASONS, Outputs
+from agility_metrics.maneuver_metrics import MetricResult, metrics_to_json
+from agility_msgs.msg import AgilityMetric, AircraftState, ManeuverEvent, PilotCommand
+from agility_sim.maneuvers.runner import Event
+from agility_sim.sim import Outputs
 from agility_sim.state import Commands
 from builtin_interfaces.msg import Time
 
@@ -64,27 +66,6 @@ def history_from_msgs(msgs: Sequence) -> dict[str, np.ndarray]:
             for f in FLOAT_FIELDS}
     hist["flags"] = np.fromiter((m.flags for m in msgs), dtype=np.uint32, count=len(msgs))
     return {f: hist[f] for f in Outputs._fields}
-
-
-def final_step(event) -> int:
-    """The step of a maneuver's last state, from its END/ABORT event.
-
-    It is the event's step, except when a limit (Mach, ground, speed) ended the run: the
-    core then does not take the step, and the flagged last state comes one step later with
-    the same time.
-    """
-    ended_by_limit = int(event.event) == EVENT_ABORT and str(event.reason) in END_REASONS.values()
-    return int(event.step) + (1 if ended_by_limit else 0)
-
-
-def as_flown(states: Sequence) -> list:
-    """The states of one maneuver, in step order, shaped as the headless run's history
-    (:meth:`agility_sim.maneuvers.runner.FlightRun.single`): of a last state held twice (a
-    limit ended the run) only the flagged one is kept."""
-    out = sorted(states, key=lambda m: int(m.step))
-    if len(out) >= 2 and float(out[-1].time_s) == float(out[-2].time_s):
-        del out[-2]
-    return out
 
 
 # ---- commands --------------------------------------------------------------------------
@@ -146,11 +127,42 @@ def event_msg(e: Event, maneuver_index: int, stamp_ns: int) -> ManeuverEvent:
     return m
 
 
-def event_dict(m) -> dict:
-    """A ManeuverEvent (or Event) as the metrics' event dict."""
-    return {"time_s": float(m.time_s), "step": int(m.step), "phase": str(m.phase),
-            "event": EVENT_NAMES[int(m.event)], "reason": str(m.reason)}
+# ---- metrics ---------------------------------------------------------------------------
+def _f(x) -> float:
+    return float(x) if x is not None else math.nan
 
 
-def event_dicts(events: Iterable) -> list[dict]:
-    return [event_dict(e) for e in events]
+def metric_msg(r: MetricResult, maneuver: str, maneuver_index: int, stamp_ns: int,
+               source: int = AgilityMetric.SOURCE_LIVE) -> AgilityMetric:
+    m = AgilityMetric()
+    m.header.stamp = ns_to_time(stamp_ns)
+    m.name = r.name
+    m.value = _f(r.value)
+    m.units = r.units
+    m.valid = bool(r.valid)
+    m.reason = r.reason
+    m.maneuver = maneuver
+    m.maneuver_index = int(maneuver_index)
+    m.mach = _f(r.mach)
+    m.altitude_m = _f(r.altitude_m)
+    m.load_factor = _f(r.load_factor)
+    m.window_start_s = _f(r.window_start_s)
+    m.window_end_s = _f(r.window_end_s)
+    m.source = int(source)
+    return m
+
+
+def result_from_msg(m) -> MetricResult:
+    """The MetricResult of an AgilityMetric (rclpy or rosbags message)."""
+    return MetricResult(str(m.name), float(m.value), str(m.units), bool(m.valid),
+                        str(m.reason), float(m.window_start_s), float(m.window_end_s),
+                        float(m.mach), float(m.altitude_m), float(m.load_factor))
+
+
+def results_from_msgs(msgs: Iterable) -> dict[str, MetricResult]:
+    return {str(m.name): result_from_msg(m) for m in msgs}
+
+
+def metrics_json(results: Mapping[str, MetricResult]) -> dict[str, dict]:
+    """The ``metrics`` object of the JSON outputs, the same serialiser as headless."""
+    return metrics_to_json(results)

@@ -30,7 +30,8 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 import yaml
-from agility_sim.card import CardEntry, encode_entry, entry_of
+from agility_sim.card import CardEntry, encode_entry
+from agility_sim.events import EventKind, is_closing
 
 from agility_graph.qos import (
     CLOCK,
@@ -156,7 +157,7 @@ class GraphResult:
         return out
 
     def completed(self, i: int) -> bool:
-        return any(int(e.event) == 3 for e in self.events.get(i, []))
+        return any(int(e.event) == EventKind.END for e in self.events.get(i, []))
 
 
 def _expected(specs: Sequence[NodeSpec]) -> None:
@@ -394,7 +395,7 @@ class Graph:
             self.responsible[i] = set(metric_nodes)
             self.go_pub.publish(self.UInt32(data=i))
             self.progress = time.monotonic()
-            while not any(int(e.event) in (3, 4) for e in self.result.events.get(i, [])):
+            while not any(is_closing(e) for e in self.result.events.get(i, [])):
                 self._spin()
                 if not self._check_procs(i) or self._stalled(i):
                     return
@@ -524,107 +525,3 @@ def replay(bag: Path | str, rate: float = 0.0, recover: bool = False,
     specs = [player, *metric_specs(families)]
     g = Graph(specs, n_maneuvers, log_dir or _log_dir(None), None, quiet, None, on_metrics)
     return g.run()
-
-
-# ---- the command line -------------------------------------------------------------------
-def _print_metrics_line(msg) -> None:
-    items = ", ".join(f"{m.name} {m.value:.6g} {m.units}" + ("" if m.valid else " (invalid)")
-                      for m in msg.metrics)
-    print(f"  [{msg.node}] {msg.maneuver}: {items or '(none for this maneuver)'}", flush=True)
-
-
-def report_problems(result: GraphResult) -> None:
-    for c in result.crashes:
-        sys.stderr.write(f"agility: {c}\n")
-    for m in result.missing:
-        sys.stderr.write(f"agility: metrics missing from {m}\n")
-
-
-def fly_graph(args, ac, man) -> int:
-    """``agility fly MANEUVER`` through the node graph (see ``fly --help``)."""
-    from agility_graph.cli.common import fail, print_json
-
-    bag = Path(args.bag).resolve() if args.bag else default_bag(man.name)
-    if bag.exists():
-        fail(f"--bag {bag}: exists already; give a new bag directory")
-    if not args.json:
-        mode = "real time" if args.realtime else "fast-time lockstep"
-        print(f"{man.name} on {ac.name} through the node graph ({mode}); recording to {bag}",
-              flush=True)
-    try:
-        result = run_card([entry_of(man)], args.aircraft, bag, dt_s=args.dt,
-                          realtime=args.realtime, quiet=bool(args.json),
-                          on_metrics=None if args.json else _print_metrics_line)
-    except LaunchError as exc:
-        fail(str(exc))
-    report_problems(result)
-    if result.interrupted:
-        return 130
-    summaries = summaries_from_bag(bag, result, recover=not result.ok)
-    if getattr(args, "csv", None) and summaries:
-        from agility_metrics.bag.reader import open_bag, read_run
-
-        from agility_graph.cli.fly_cmd import write_csv
-
-        write_csv(args.csv, read_run(open_bag(bag, recover=not result.ok))[0].history)
-    if args.json:
-        out = summaries[0] if summaries else {"maneuver": man.name, "completed": False}
-        out["bag"] = str(bag)
-        out["graph_ok"] = result.ok
-        print_json(out)
-    elif summaries:
-        from agility_graph.cli.fly_cmd import print_summary
-
-        print_summary(summaries[0])
-        print(f"  bag: {bag}")
-    if not result.ok:
-        return 1
-    return 0 if summaries and summaries[0]["completed"] else 1
-
-
-def summaries_from_bag(bag: Path, result: GraphResult | None = None,
-                       recover: bool = False) -> list[dict]:
-    """The headless-style summary of each maneuver of a recorded run, with the ``metrics``
-    object taken from the live AgilityMetric messages (``result``) or from the bag."""
-    from agility_metrics.bag.errors import BagError
-    from agility_metrics.bag.reader import open_bag
-
-    try:
-        b = open_bag(bag, recover=recover)
-    except BagError as exc:
-        sys.stderr.write(f"agility: {exc}\n")
-        return []
-    return run_summaries(b, result)
-
-
-def run_summaries(b, result: GraphResult | None = None) -> list[dict]:
-    import numpy as np
-    from agility_metrics.bag.reader import read_run
-    from agility_sim.card import aircraft_from_info, card_from_info
-    from agility_sim.maneuvers.runner import Event, FlightRun
-
-    from agility_graph.cli.fly_cmd import run_summary
-    from agility_graph.metric_convert import metrics_json, results_from_msgs
-
-    info = b.run_info()
-    ac = aircraft_from_info(info)
-    card = card_from_info(info)
-    out = []
-    for rec in read_run(b):
-        if rec.index >= len(card) or not len(rec.history["time_s"]):
-            continue
-        man = card[rec.index].build()
-        events = [Event(int(e.step), float(e.time_s), 0, str(e.maneuver), str(e.phase),
-                        int(e.event), str(e.reason)) for e in rec.events]
-        ends = [e for e in events if e.event in (3, 4)]
-        end_step = np.int64(len(rec.history["time_s"]) - 1)
-        run = FlightRun(man, ac, float(info.get("dt_s", 0.01)), rec.history, events, end_step,
-                        np.array(bool(ends and ends[-1].event == 3)),
-                        [ends[-1].reason if ends else "not finished (bag truncated)"])
-        s = run_summary(run, rec.history)
-        live = result.metrics(rec.index) if result is not None else {
-            str(m.name): m for node in sorted(rec.metrics) for m in rec.metrics[node]}
-        s["metrics"] = metrics_json(results_from_msgs(live.values()))
-        s["maneuver_index"] = rec.index
-        out.append(s)
-    return out

@@ -1,4 +1,4 @@
-"""Topics and QoS of the node graph, in one place.
+"""The QoS of the node graph's topics (their names and types: :mod:`agility_metrics.bag.topics`).
 
 Commands, events and metrics are reliable. State is reliable with a history deep enough that
 the recorder and the metric nodes lose nothing while they lag behind the lockstep loop. The
@@ -10,6 +10,7 @@ from __future__ import annotations
 
 from typing import NamedTuple
 
+from agility_metrics.bag import topics as T
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
 
 #: Depth of the state-stream histories: a whole maneuver of 100 s at dt 0.01 s.
@@ -32,20 +33,26 @@ class Topic(NamedTuple):
     recorded: bool = True  #: the recorder records it
 
 
-STATE = Topic("/agility/state", "agility_msgs/msg/AircraftState", reliable(STATE_DEPTH))
-COMMAND = Topic("/agility/command", "agility_msgs/msg/PilotCommand", reliable(1000))
-EVENT = Topic("/agility/event", "agility_msgs/msg/ManeuverEvent", reliable(1000))
-METRIC = Topic("/agility/metric", "agility_msgs/msg/AgilityMetric", reliable(STATE_DEPTH))
-METRICS = Topic("/agility/metrics", "agility_msgs/msg/AgilityMetricArray", reliable(1000))
-RUN_INFO = Topic("/agility/run_info", "std_msgs/msg/String", reliable(1, latched=True))
-CLOCK = Topic("/clock", "rosgraph_msgs/msg/Clock", reliable(STATE_DEPTH))
-POSE = Topic("/agility/pose", "geometry_msgs/msg/PoseStamped", reliable(STATE_DEPTH))
-PATH = Topic("/agility/path", "nav_msgs/msg/Path", reliable(1000))
-# The control plane: not recorded (it carries process ids and wall-clock order). Every node
-# writes /agility/ready once; the reader's history must hold one sample per writer (a
-# keyless topic has one instance: with depth 1 a reader keeps only the latest writer's).
-READY = Topic("/agility/ready", "std_msgs/msg/String", reliable(100, latched=True), False)
-GO = Topic("/agility/go", "std_msgs/msg/UInt32", reliable(1, latched=True), False)
+
+    @classmethod
+    def of(cls, t: T.TopicName, qos: QoSProfile) -> Topic:
+        return cls(t.name, t.type, qos, t.recorded)
+
+
+STATE = Topic.of(T.STATE, reliable(STATE_DEPTH))
+COMMAND = Topic.of(T.COMMAND, reliable(1000))
+EVENT = Topic.of(T.EVENT, reliable(1000))
+METRIC = Topic.of(T.METRIC, reliable(STATE_DEPTH))
+METRICS = Topic.of(T.METRICS, reliable(1000))
+RUN_INFO = Topic.of(T.RUN_INFO, reliable(1, latched=True))
+CLOCK = Topic.of(T.CLOCK, reliable(STATE_DEPTH))
+POSE = Topic.of(T.POSE, reliable(STATE_DEPTH))
+PATH = Topic.of(T.PATH, reliable(1000))
+# The control plane (not recorded). Every node writes /agility/ready once; the reader's
+# history must hold one sample per writer (a keyless topic has one instance: with depth 1 a
+# reader keeps only the latest writer's).
+READY = Topic.of(T.READY, reliable(100, latched=True))
+GO = Topic.of(T.GO, reliable(1, latched=True))
 
 TOPICS: dict[str, Topic] = {t.name: t for t in (
     STATE, COMMAND, EVENT, METRIC, METRICS, RUN_INFO, CLOCK, POSE, PATH, READY, GO)}

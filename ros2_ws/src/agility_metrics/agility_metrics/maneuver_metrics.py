@@ -39,15 +39,14 @@ from collections.abc import Mapping
 from dataclasses import dataclass, fields, replace
 
 import numpy as np
+from agility_sim.units import DEG_RAD as DEG
+from agility_sim.units import FT_M, KT_MPS
 
 from agility_metrics.metrics import dorn, eidetics, herbst, kalviste, mcatee
 from agility_metrics.metrics import events as ev
 from agility_metrics.metrics.result import MetricResult, invalid, result
 
 NAN = math.nan
-DEG = math.pi / 180.0
-FT_M = 0.3048
-KT_MPS = 1852.0 / 3600.0
 
 herbst_point = herbst.herbst_at  #: (history, k) -> (axial, turn, pitch), causal, for live use
 herbst_series = herbst.herbst_series

@@ -17,7 +17,7 @@ from agility_sim import aerodynamics, propulsion
 from agility_sim.aircraft import Aircraft
 from agility_sim.atmosphere import atmosphere, calibrated_airspeed
 
-from agility_metrics.metrics import em
+from agility_metrics.metrics import em, mcatee
 
 _BISECTIONS = 50
 
@@ -129,8 +129,8 @@ def point_performance(ac: Aircraft, altitude_m, mach, **kw) -> PointPerformance:
         turn_rate_sustained_rad_s=em.turn_rate_rad_s(n_s, v),
         turn_radius_instantaneous_m=em.turn_radius_m(n_hi, v),
         specific_excess_power_mps=one.specific_excess_power_mps,
-        cas_rate_1g_mps2=one.cas_per_tas * one.acceleration_mps2,
-        cas_rate_max_g_mps2=top.cas_per_tas * top.acceleration_mps2,
+        cas_rate_1g_mps2=mcatee.cas_rate(one.acceleration_mps2, one.cas_per_tas),
+        cas_rate_max_g_mps2=mcatee.cas_rate(top.acceleration_mps2, top.cas_per_tas),
         thrust_to_weight=one.thrust_n / w,
         wing_loading_pa=em.wing_loading_pa(w, ac.wing_area_m2 * kw.get("wing_area_scale", 1.0)),
         true_airspeed_mps=v,

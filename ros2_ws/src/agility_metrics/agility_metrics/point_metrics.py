@@ -34,16 +34,16 @@ g sqrt(n^2 - 1)/V; the available n is the thesis's n_i = min(n_max, C_Lmax q S /
 
 from __future__ import annotations
 
-import math
 from typing import NamedTuple
 
 import numpy as np
 from agility_sim import propulsion
 from agility_sim.aircraft import Aircraft
 from agility_sim.atmosphere import atmosphere
-from agility_sim.units import KT_MPS
+from agility_sim.units import DEG_RAD as DEG
+from agility_sim.units import G0_MPS2
 
-from agility_metrics.metrics import eidetics, herbst
+from agility_metrics.metrics import eidetics, em, herbst
 from agility_metrics.point import (
     level_forces,
     load_factor_available,
@@ -51,8 +51,6 @@ from agility_metrics.point import (
     sustained_load_factor,
 )
 
-G0_MPS2 = 9.80665
-DEG = math.pi / 180.0
 ROLL_MODELS = ("capture_table", "rate_limit")
 #: the transition times of the axial agility: at a point (Tables 10-12) or Eq. 3 (Table 32)
 AA_TRANSITIONS = ("point", "eq3")
@@ -107,7 +105,7 @@ def herbst_point(ac: Aircraft, altitude_m, mach, load_factor=None, throttle=1.0,
     normal = n * w
     normal_dot = n * w_dot  # N_z held while the weight drops
     bank = np.arccos(np.clip(1.0 / np.maximum(n, 1.0), -1.0, 1.0))
-    psi_dot = G0_MPS2 * np.sqrt(np.maximum(n * n - 1.0, 0.0)) / v
+    psi_dot = em.turn_rate_rad_s(n, v)
     turn = herbst.herbst_turn(v, w, normal, normal_dot, bank, zero, w_dot, v_dot, zero, zero,
                               psi_dot)
     gamma_dot = G0_MPS2 * (n - 1.0) / v
@@ -166,7 +164,7 @@ def torsional_agility_point(ac: Aircraft, altitude_m, mach, sustained: bool = Fa
     else:
         n = n_av
     v = m * atmosphere(h).speed_of_sound_mps
-    rate = G0_MPS2 * np.sqrt(np.maximum(n * n - 1.0, 0.0)) / v
+    rate = em.turn_rate_rad_s(n, v)
     t = roll_capture_time_s(ac, n, m, roll_model, roll_rate_scale=roll_rate_scale)
     return TorsionalAgility(eidetics.torsional_agility(rate, t), rate, t, np.asarray(n))
 
@@ -259,6 +257,6 @@ def point_metrics(ac: Aircraft, altitude_m, mach, weight_n=None, thrust_scale=1.
         "axial_agility_eq3_mps2": aa3.value_mps2,
         "axial_agility_eq3_transition_time_s": aa3.transition_time_s,
         "mcatee_turn_rate_rad_s": pp.turn_rate_instantaneous_rad_s,
-        "mcatee_bleed_rate_kcas_s": pp.cas_rate_max_g_mps2 / KT_MPS,
-        "mcatee_accel_1g_kcas_s": pp.cas_rate_1g_mps2 / KT_MPS,
+        "mcatee_bleed_rate_mps2": pp.cas_rate_max_g_mps2,
+        "mcatee_accel_1g_mps2": pp.cas_rate_1g_mps2,
     }

@@ -3,15 +3,14 @@
 from __future__ import annotations
 
 import argparse
-import json
 import math
 import os
 import sys
 
-import numpy as np
+from agility_metrics.jsonio import dumps
 from agility_sim.aircraft import Aircraft, load_aircraft
 from agility_sim.errors import AgilityError, InputRangeError
-from agility_sim.units import FT_M
+from agility_sim.units import FT_M, PSF_PA
 
 ALT_FT_RANGE = (0.0, 60000.0)
 
@@ -59,7 +58,7 @@ DISPLAY_UNITS: dict[str, tuple[float, str]] = {
     "m/s^2": (1 / FT_M, "ft/s^2"), "m/s^3": (1 / FT_M, "ft/s^3"),
     "rad": (180.0 / math.pi, "deg"), "rad/s": (180.0 / math.pi, "deg/s"),
     "rad/s^2": (180.0 / math.pi, "deg/s^2"), "1/(m*s)": (FT_M, "1/(ft*s)"),
-    "1/(m^2*s^2)": (FT_M**2, "1/(ft*s)^2"), "Pa": (1 / 47.880259, "lb/ft^2"),
+    "1/(m^2*s^2)": (FT_M**2, "1/(ft*s)^2"), "Pa": (1 / PSF_PA, "lb/ft^2"),
 }
 
 
@@ -68,26 +67,8 @@ def display_units(units: str) -> tuple[float, str]:
     return DISPLAY_UNITS.get(units, (1.0, units))
 
 
-def to_jsonable(obj):
-    """Numpy scalars/arrays to plain JSON types; non-finite floats to null."""
-    if isinstance(obj, dict):
-        return {str(k): to_jsonable(v) for k, v in obj.items()}
-    if isinstance(obj, (list, tuple)):
-        return [to_jsonable(v) for v in obj]
-    if isinstance(obj, np.ndarray):
-        return to_jsonable(obj.tolist())
-    if isinstance(obj, (np.bool_, bool)):
-        return bool(obj)
-    if isinstance(obj, (np.integer,)):
-        return int(obj)
-    if isinstance(obj, (float, np.floating)):
-        f = float(obj)
-        return f if math.isfinite(f) else None
-    return obj
-
-
 def print_json(obj) -> None:
-    sys.stdout.write(json.dumps(to_jsonable(obj), indent=2, allow_nan=False) + "\n")
+    sys.stdout.write(dumps(obj) + "\n")
 
 
 def run_guarded(func, args) -> int:

@@ -108,7 +108,7 @@ def register(sub) -> None:
 def _fly_headless(ac, entries) -> list[dict]:
     from agility_sim.maneuvers import fly
 
-    from agility_graph.cli.fly_cmd import run_summary
+    from agility_graph.cli.summary import run_summary
 
     out = []
     for e in entries:
@@ -127,14 +127,8 @@ def _build(e: Entry):
 def _fly_graph(args, entries) -> tuple[list[dict], Path]:
     from agility_sim.card import entry_of
 
-    from agility_graph.launcher import (
-        LaunchError,
-        project_root,
-        report_problems,
-        run_card,
-        summaries_from_bag,
-        utc_stamp,
-    )
+    from agility_graph.cli.graph_runs import report_problems, summaries_from_bag
+    from agility_graph.launcher import LaunchError, project_root, run_card, utc_stamp
 
     bag = Path(args.bag) if args.bag else project_root() / "bags" / "demo" / utc_stamp()
     if bag.exists():

@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 from agility_metrics.point import point_performance
 from agility_metrics.point_metrics import point_metrics
-from agility_sim.units import FT_M, KT_MPS, deg
+from agility_sim.units import FT_M, KT_MPS, LBF_N, PSF_PA, deg
 
 from agility_graph.cli.common import (
     add_aircraft_arg,
@@ -49,7 +49,7 @@ def run(args) -> int:
     kcas = 1.0 / KT_MPS
     rows = [
         ("condition", f"{args.alt_ft:,.0f} ft, M {m:.4f}, {ac.name}, "
-                      f"W {ac.weight_n / 4.4482216:,.0f} lb"),
+                      f"W {ac.weight_n / LBF_N:,.0f} lb"),
         ("corner Mach / speed", f"{d['corner_mach']:.4f} / "
                                 f"{d['corner_speed_mps'] / FT_M:.1f} ft/s"),
         ("load factor available", f"{d['load_factor_available']:.3f} g"),
@@ -61,7 +61,7 @@ def run(args) -> int:
         ("1-g acceleration", f"{d['cas_rate_1g_mps2'] * kcas:.3f} KCAS/s"),
         ("max-g bleed rate", f"{d['cas_rate_max_g_mps2'] * kcas:.3f} KCAS/s"),
         ("T/W (max A/B here)", f"{d['thrust_to_weight']:.3f}"),
-        ("W/S", f"{d['wing_loading_pa'] / 47.880259:.1f} lb/ft^2"),
+        ("W/S", f"{d['wing_loading_pa'] / PSF_PA:.1f} lb/ft^2"),
         ("Herbst axial / turn / pitch", f"{d['herbst_axial_mps3'] / FT_M:.4f} ft/s^3 / "
                                         f"{deg(d['herbst_turn_rad_s2']):.4f} / "
                                         f"{deg(d['herbst_pitch_rad_s2']):.4f} deg/s^2"),

@@ -27,7 +27,8 @@ def register(sub) -> None:
 def run(args) -> int:
     from agility_metrics.bag.reader import open_bag, read_run
 
-    from agility_graph.launcher import LaunchError, replay, report_problems, run_summaries
+    from agility_graph.cli.graph_runs import print_metrics_line, report_problems, run_summaries
+    from agility_graph.launcher import LaunchError, replay
 
     if not (math.isfinite(args.rate) and 0.0 <= args.rate <= 1000.0):
         fail(f"--rate={args.rate!r} is out of range; allowed: 0 (as fast as possible) .. 1000")
@@ -42,11 +43,10 @@ def run(args) -> int:
         n = sum(1 for r in records if r.end_step >= 0)
         print(f"replaying {bag} ({n} maneuver(s), rate {args.rate:g}"
               f"{', recovered' if b.recovered else ''})", flush=True)
-    from agility_graph.launcher import _print_metrics_line
 
     try:
         result = replay(bag, rate=args.rate, recover=args.recover, quiet=bool(args.json),
-                        on_metrics=None if args.json else _print_metrics_line)
+                        on_metrics=None if args.json else print_metrics_line)
     except LaunchError as exc:
         fail(str(exc))
     report_problems(result)
@@ -57,7 +57,7 @@ def run(args) -> int:
     if args.json:
         print_json(summaries[0] if len(summaries) == 1 else {"maneuvers": summaries})
     else:
-        from agility_graph.cli.fly_cmd import print_summary
+        from agility_graph.cli.summary import print_summary
 
         for s in summaries:
             print_summary(s)

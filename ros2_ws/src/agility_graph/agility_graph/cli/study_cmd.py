@@ -100,8 +100,11 @@ def run(args) -> int:
             failed.append(f"{o.run_id}: {o.reason}")
             bar.write(f"agility study: run {o.run_id} FAILED: {o.reason}", file=sys.stderr)
 
+    fly_graph = None
+    if not args.headless:
+        from agility_graph.study_run import fly_spec as fly_graph
     outcomes = run_matrix(specs, bags, args.aircraft, jobs, args.headless, args.dt,
-                          resume=not args.rerun, progress=progress)
+                          resume=not args.rerun, progress=progress, fly_graph=fly_graph)
     bar.close()
     counts: dict[str, int] = {}
     for o in outcomes:

@@ -13,7 +13,8 @@ from __future__ import annotations
 
 from agility_msgs.msg import AircraftState, ManeuverEvent
 from agility_sim.card import decode_entry
-from agility_sim.maneuvers.runner import EVENT_ABORT, Event, ManeuverRunner
+from agility_sim.events import EventKind
+from agility_sim.maneuvers.runner import Event, ManeuverRunner
 
 from agility_graph.convert import (
     command_msg,
@@ -67,7 +68,7 @@ class ManeuverScript(GraphNode):
                 self.get_logger().error(f"maneuver {i} is at step {k}: aborting it")
                 self.done = True
                 self.publish_events([Event(k, float(msg.time_s), 0, man.name,
-                                           man.segments[0].name, EVENT_ABORT,
+                                           man.segments[0].name, int(EventKind.ABORT),
                                            "maneuver script restarted mid-maneuver")],
                                     offset_ns)
                 return

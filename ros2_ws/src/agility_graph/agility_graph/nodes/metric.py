@@ -28,19 +28,12 @@ from agility_metrics.maneuver_metrics import (
 )
 from agility_msgs.msg import AgilityMetric, AgilityMetricArray, AircraftState, ManeuverEvent
 from agility_sim.card import aircraft_from_info, card_from_info
+from agility_sim.events import as_flown, event_dicts, final_step
 from std_msgs.msg import String
 
-from agility_graph.convert import (
-    as_flown,
-    event_dicts,
-    final_step,
-    history_from_msgs,
-    ns_to_time,
-    time_to_ns,
-)
+from agility_graph.convert import history_from_msgs, metric_msg, ns_to_time, time_to_ns
 from agility_graph.drain import take_pending
 from agility_graph.graph_node import GraphNode, run_node
-from agility_graph.metric_convert import metric_msg
 from agility_graph.qos import EVENT, METRIC, METRICS, RUN_INFO, STATE
 
 FAMILIES: dict[str, str] = {

@@ -14,9 +14,11 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
+from agility_sim.events import as_flown, final_step, is_closing
 from rosbags.typesys import Stores, get_types_from_msg, get_typestore
 from rosbags.typesys.store import Typestore
 
+from agility_metrics.bag import topics
 from agility_metrics.bag.errors import BagError, NotABagError, TruncatedBagError, UnknownTypeError
 
 MCAP_MAGIC = b"\x89MCAP0\r\n"
@@ -60,7 +62,7 @@ class Bag:
         """The run description (from /agility/run_info, else metadata custom_data)."""
         text = self.custom_data.get("agility.run_info")
         if not text:
-            msgs = self.decoded("/agility/run_info")
+            msgs = self.decoded(topics.RUN_INFO.name)
             text = msgs[-1].data if msgs else ""
         try:
             return json.loads(text) if text else {}
@@ -225,20 +227,18 @@ def _history(states: list) -> dict[str, np.ndarray]:
 def read_run(bag: Bag) -> list[ManeuverRecord]:
     """The maneuvers of a run: state history (cut at the END/ABORT step), events, metrics."""
     states: dict[int, list] = {}
-    for s in bag.decoded("/agility/state"):
+    for s in bag.decoded(topics.STATE.name):
         states.setdefault(int(s.maneuver_index), []).append(s)
     events: dict[int, list] = {}
-    for e in bag.decoded("/agility/event"):
+    for e in bag.decoded(topics.EVENT.name):
         events.setdefault(int(e.maneuver_index), []).append(e)
     arrays: dict[int, dict[str, list]] = {}
-    for a in bag.decoded("/agility/metrics"):
+    for a in bag.decoded(topics.METRICS.name):
         arrays.setdefault(int(a.maneuver_index), {})[a.node] = list(a.metrics)
-    from agility_graph.convert import as_flown, final_step
-
     records = []
     for i in sorted(set(states) | set(events)):
         ev = events.get(i, [])
-        ends = [final_step(e) for e in ev if int(e.event) in (3, 4)]
+        ends = [final_step(e) for e in ev if is_closing(e)]
         end = ends[0] if ends else -1
         st = sorted(states.get(i, []), key=lambda s: int(s.step))
         if end >= 0:

@@ -11,7 +11,9 @@ from pathlib import Path
 import numpy as np
 from agility_sim.aircraft import Aircraft
 from agility_sim.atmosphere import atmosphere
+from agility_sim.units import DEG_RAD as DEG
 from agility_sim.units import FT_M, KT_MPS
+from agility_sim.units import G0_MPS2 as G0
 
 from agility_metrics.envelope.charts import contour_map, figure, grid_rows, save
 from agility_metrics.point import level_forces, load_factor_available, sustained_load_factor
@@ -21,8 +23,6 @@ from agility_metrics.point_metrics import (
     torsional_agility_point,
 )
 
-DEG = np.pi / 180.0
-G0 = 9.80665
 NZ_CONTOURS = (2.0, 4.0, 6.0, 8.0, 10.0)
 
 

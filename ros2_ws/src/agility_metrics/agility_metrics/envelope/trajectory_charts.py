@@ -21,6 +21,7 @@ from agility_sim.aircraft import Aircraft
 from agility_sim.maneuvers import build_maneuver, fly
 from agility_sim.maneuvers import laws as L
 from agility_sim.maneuvers.library import Initial
+from agility_sim.units import DEG_RAD as DEG
 from agility_sim.units import FT_M
 
 from agility_metrics.envelope.charts import contour_map, figure, grid_rows, save
@@ -29,7 +30,6 @@ from agility_metrics.metrics import kalviste
 from agility_metrics.point import load_factor_available
 from agility_metrics.study.settings import KALVISTE_CONTROLS
 
-DEG = math.pi / 180.0
 MAX_TIME_S = 30.0  #: cap on each run (points that cannot regain speed stop here)
 #: integration step of the maps [s]: twice the flights' 0.01 s, so a map takes half the
 #: time; DT, V/V_c and CCT stay within 0.6 % of the 0.01-s values (median 0.1 %; tested in

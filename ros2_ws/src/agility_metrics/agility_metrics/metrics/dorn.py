@@ -15,6 +15,7 @@ import math
 from typing import NamedTuple
 
 import numpy as np
+from agility_sim.units import FT_M
 
 NAN = math.nan
 
@@ -28,7 +29,7 @@ class EnergyAgility(NamedTuple):
 
 
 def energy_agility(t, specific_energy_m, task_end_s: float, start: int = 0,
-                   tolerance_m: float = 10.0 * 0.3048,
+                   tolerance_m: float = 10.0 * FT_M,
                    cycle_end_s: float = NAN) -> EnergyAgility:
     """EA from ``start`` to t_k/r, with the task complete at ``task_end_s``.
 

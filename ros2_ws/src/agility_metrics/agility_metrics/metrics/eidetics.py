@@ -16,12 +16,13 @@ from collections.abc import Mapping
 from typing import NamedTuple
 
 import numpy as np
+from agility_sim.units import DEG_RAD as DEG
+from agility_sim.units import G0_MPS2
 
 from agility_metrics.metrics import derivatives
 from agility_metrics.metrics import events as ev
 
 NAN = math.nan
-DEG = math.pi / 180.0
 
 
 # ---- formulas --------------------------------------------------------------------------
@@ -179,7 +180,7 @@ def specific_excess_power(h: Mapping[str, np.ndarray], smoothing_window: int = 0
     v = np.asarray(h["true_airspeed_mps"], dtype=float)
     dh = derivatives.smoothed(t, h["altitude_m"], smoothing_window)
     dv = derivatives.smoothed(t, v, smoothing_window)
-    return dh + v * dv / 9.80665
+    return dh + v * dv / G0_MPS2
 
 
 def power_transitions(h: Mapping[str, np.ndarray], throttle_step: float = 0.02,

@@ -3,8 +3,7 @@
 from __future__ import annotations
 
 import numpy as np
-
-G0_MPS2 = 9.80665  #: standard gravity [m/s^2]
+from agility_sim.units import G0_MPS2
 
 
 def turn_rate_rad_s(load_factor, true_airspeed_mps):

@@ -21,10 +21,10 @@ from collections.abc import Mapping
 from typing import NamedTuple
 
 import numpy as np
+from agility_sim.units import G0_MPS2
 
 from agility_metrics.metrics import derivatives
 
-G0_MPS2 = 9.80665
 _COS_MIN = 1e-6
 
 

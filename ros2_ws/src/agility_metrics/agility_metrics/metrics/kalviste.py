@@ -11,6 +11,7 @@ from collections.abc import Mapping
 from typing import NamedTuple
 
 import numpy as np
+from agility_sim.units import KT_MPS
 
 from agility_metrics.metrics import events as ev
 
@@ -113,7 +114,7 @@ class CombatCycle(NamedTuple):
 
 def combat_cycle_time(h: Mapping[str, np.ndarray], change_rad: float = math.pi,
                       unload_load_factor: float = 1.1, unload_bank_rad: float = math.radians(5),
-                      speed_tolerance_mps: float = 1852.0 / 3600.0,
+                      speed_tolerance_mps: float = KT_MPS,
                       start: int = 0) -> CombatCycle:
     """CCT = t_turn + t_unload + t_accel (METRICS.md §4.3).
 

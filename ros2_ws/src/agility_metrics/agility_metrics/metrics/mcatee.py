@@ -10,18 +10,13 @@ from __future__ import annotations
 from collections.abc import Mapping
 
 import numpy as np
+from agility_sim.units import G0_MPS2
 
-from agility_metrics.metrics import derivatives
+from agility_metrics.metrics import derivatives, em
 from agility_metrics.metrics import events as ev
 
-G0_MPS2 = 9.80665
-KT_MPS = 1852.0 / 3600.0
-
-
-def turn_rate_rad_s(load_factor, true_airspeed_mps):
-    """Level-turn rate g sqrt(n^2 - 1)/V [rad/s]."""
-    n = np.asarray(load_factor, dtype=float)
-    return G0_MPS2 * np.sqrt(np.maximum(n * n - 1.0, 0.0)) / np.asarray(true_airspeed_mps)
+#: McAtee's turn rate is the level-turn rate at the maximum available load factor
+turn_rate_rad_s = em.turn_rate_rad_s
 
 
 def acceleration_from_ps(specific_excess_power_mps, true_airspeed_mps):
@@ -32,11 +27,6 @@ def acceleration_from_ps(specific_excess_power_mps, true_airspeed_mps):
 def cas_rate(tas_rate_mps2, cas_per_tas):
     """dV_CAS/dt [m/s^2 of CAS] from dV/dt (TAS) and (dV_CAS/dV)_h."""
     return np.asarray(tas_rate_mps2) * np.asarray(cas_per_tas)
-
-
-def kcas_per_s(cas_rate_mps2):
-    """Knots CAS per second from m/s^2 of CAS (the thesis's units, at the print edge)."""
-    return np.asarray(cas_rate_mps2) / KT_MPS
 
 
 def cas_rate_from_history(h: Mapping[str, np.ndarray], t0: float, t1: float) -> float:

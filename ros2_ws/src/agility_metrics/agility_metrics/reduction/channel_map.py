@@ -16,8 +16,8 @@ A channel map is a YAML file (examples in ``reduction/examples/``)::
       altitude_m:     {topic: /ins, field: pos.z, units: m, scale: -1}   # NED down -> up
     constants:                                 # channels with a fixed value
       weight_n: {value: 20000, units: lbf}
-    events: {topic: /maneuver_event}           # optional cross-check (ManeuverEvent layout)
-    metrics: {topic: /agility_metric}          # optional live metrics to compare with
+    events: {topic: /agility/event}            # optional cross-check (ManeuverEvent layout)
+    metrics: {topic: /agility/metric}          # optional live metrics to compare with
 
 Conversion to SI happens on load: ``si = unit((raw + offset) * scale)``, or for ``range``
 a linear map of ``[idle, max]`` onto ``[0, 1]``. Channels a map leaves out are derived
@@ -30,8 +30,9 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 import yaml
+from agility_sim.channels import CHANNELS, TIME
 
-from agility_metrics.reduction.channels import CHANNELS, TIME
+from agility_metrics.bag import topics
 from agility_metrics.reduction.errors import ChannelMapError
 from agility_metrics.reduction.units import Unit, unit
 
@@ -230,7 +231,7 @@ def load_channel_map(path: str | Path) -> ChannelMap:
     return parse_channel_map(doc, str(p))
 
 
-def project_bag_map(state_topic: str = "/aircraft_state", events_topic: str | None = None,
+def project_bag_map(state_topic: str = topics.STATE.name, events_topic: str | None = None,
                     metrics_topic: str | None = None) -> ChannelMap:
     """The map of this project's own bags: every AircraftState field, time = header.stamp."""
     chans = {name: Source(name, name, state_topic) for name in CHANNELS}

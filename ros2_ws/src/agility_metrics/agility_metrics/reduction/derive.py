@@ -5,7 +5,7 @@ noisy. A channel's white-noise level is estimated from its second differences,
 ``sigma = 1.4826 * MAD(diff(x, 2)) / sqrt(6)``, which a smooth signal sampled at >= 20 Hz
 barely moves. The record counts as noisy when a state that cannot jitter physically
 (altitude, airspeed, Mach, position: :data:`WITNESSES`) has ``sigma`` above the noise floor
-of its kind (:data:`channels.NOISE_FLOOR`: 0.05 m, 0.02 m/s, 1e-4 Mach). Then each
+of its kind (:data:`NOISE_FLOOR`: 0.05 m, 0.02 m/s, 1e-4 Mach). Then each
 position, altitude, speed, Mach and angle channel whose own ``sigma`` exceeds its floor
 (0.05 m, 0.02 m/s, 1e-4, 0.011 deg) is replaced by a Savitzky-Golay fit: polynomial order
 3, window ``smooth_window_s`` (default 0.5 s, i.e. 11 samples at 20 Hz, 51 at 100 Hz; a
@@ -38,11 +38,17 @@ from dataclasses import dataclass, field
 
 import numpy as np
 from agility_sim.atmosphere import atmosphere, calibrated_airspeed, cas_to_mach
+from agility_sim.channels import CHANNELS, TIME
+from agility_sim.units import G0_MPS2 as G0
 
 from agility_metrics.metrics import derivatives
-from agility_metrics.reduction.channels import CHANNELS, NOISE_FLOOR, TIME
 
-G0 = 9.80665
+#: Noise floor per kind [SI]: a channel whose estimated white-noise level exceeds it is
+#: smoothed. Clean simulated data at 20-100 Hz stays far below these.
+NOISE_FLOOR: dict[str, float] = {
+    "position": 0.05, "length": 0.05, "speed": 0.02, "ratio": 1e-4, "angle": 2e-4,
+    "rate": 1e-3, "load": 2e-3, "force": 50.0,
+}
 
 
 @dataclass(frozen=True)

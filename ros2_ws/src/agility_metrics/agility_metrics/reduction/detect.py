@@ -32,12 +32,13 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 
 import numpy as np
+from agility_sim.channels import TIME
+from agility_sim.units import DEG_RAD as D2R
+from agility_sim.units import FT_M
+from agility_sim.units import KT_MPS as KT
 
-from agility_metrics.reduction.channels import TIME
 from agility_metrics.reduction.derive import rate
 
-D2R = np.pi / 180.0
-KT = 1852.0 / 3600.0
 NO_PRE_MARGIN = ("combat_cycle", "scissors")
 #: trajectory maneuvers whose metrics run to the end of the data they are given
 NO_POST_MARGIN = ("scissors", "vertical_loop", "max_accel")
@@ -281,8 +282,8 @@ class Detector:
             tp.info["transitions"] = float(len(g))
             tp.info["throttle_source"] = f.throttle_source  # type: ignore[assignment]
             dh = float(np.max(np.abs(f.alt[before:after] - f.alt[before])))
-            if dh > 200 * 0.3048:
-                tp.flags.append(f"altitude not held: {dh / 0.3048:.0f} ft from the first dwell "
+            if dh > 200 * FT_M:
+                tp.flags.append(f"altitude not held: {dh / FT_M:.0f} ft from the first dwell "
                                 "(> 200 ft; the P_s states are not at one altitude)")
             self._claim(before, after, tp)
 
@@ -539,8 +540,8 @@ class Detector:
         else:
             tp.flags.append("unload not reached (N_z <= 1.1 and |bank| <= 5 deg)")
         dh = float(np.max(np.abs(f.alt[s:end] - f.alt[s])))
-        if dh > 200 * 0.3048:
-            tp.flags.append(f"altitude not held: {dh / 0.3048:.0f} ft from entry (> 200 ft)")
+        if dh > 200 * FT_M:
+            tp.flags.append(f"altitude not held: {dh / FT_M:.0f} ft from entry (> 200 ft)")
         tp.info["heading_change_rad"] = float(dpsi.max()) * D2R
         self._claim(s, max(end, e), tp)
 
@@ -560,8 +561,8 @@ class Detector:
         if float(np.ptp(nz)) > 0.5:
             tp.flags.append(f"N_z not steady: {nz.min():.2f}..{nz.max():.2f} g")
         dh = float(np.max(np.abs(f.alt[a:b] - f.alt[a])))
-        if dh > 200 * 0.3048:
-            tp.flags.append(f"altitude not held: {dh / 0.3048:.0f} ft (> 200 ft)")
+        if dh > 200 * FT_M:
+            tp.flags.append(f"altitude not held: {dh / FT_M:.0f} ft (> 200 ft)")
         tp.info["heading_change_rad"] = float(abs(f.psi[b - 1] - f.psi[a])) * D2R
         self._claim(a, b, tp)
 

@@ -13,7 +13,10 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
+from agility_sim.channels import TIME
+from agility_sim.events import event_name
 
+from agility_metrics.bag import topics
 from agility_metrics.reduction import bag_reader
 from agility_metrics.reduction.channel_map import (
     EVENT_TYPE,
@@ -24,12 +27,9 @@ from agility_metrics.reduction.channel_map import (
     project_bag_map,
     project_csv_map,
 )
-from agility_metrics.reduction.channels import TIME
 from agility_metrics.reduction.csv_reader import read_csv
 from agility_metrics.reduction.errors import UnreadableError
 from agility_metrics.reduction.timeseries import Series
-
-EVENT_NAMES = ("START", "PHASE", "CAPTURE", "END", "ABORT")
 
 
 @dataclass
@@ -105,10 +105,10 @@ def _auto_map(bag: bag_reader.BagContent) -> ChannelMap:
         listing = ", ".join(f"{n} [{ty}]" for n, ty in sorted(types.items())[:10]) or "none"
         raise UnreadableError(f"{bag.path}: no {STATE_TYPE} topic and no channel map given "
                               f"(topics: {listing}); pass --channels MAP.yaml")
-    state.sort(key=lambda n: (n != "/aircraft_state", n))
+    state.sort(key=lambda n: (n != topics.STATE.name, n))
     ev = sorted(n for n, ty in types.items() if ty == EVENT_TYPE)
     met = sorted((n for n, ty in types.items() if ty in (METRIC_TYPE, METRIC_ARRAY_TYPE)),
-                 key=lambda n: (types[n] != METRIC_TYPE, n != "/agility_metric", n))
+                 key=lambda n: (types[n] != METRIC_TYPE, n != topics.METRIC.name, n))
     return project_bag_map(state[0], ev[0] if ev else None, met[0] if met else None)
 
 
@@ -232,7 +232,7 @@ def _closure(defs: dict, typename: str) -> dict:
     return out
 
 
-RUN_INFO_TOPIC = "/agility/run_info"
+RUN_INFO_TOPIC = topics.RUN_INFO.name
 
 
 def _run_info(bag, issues: list[str]) -> dict:
@@ -270,7 +270,7 @@ def _events(bag, topic: str, issues: list[str]) -> list[dict]:
                     "maneuver": str(getattr(m, "maneuver", "")),
                     "maneuver_index": int(getattr(m, "maneuver_index", 0)),
                     "phase": str(getattr(m, "phase", "")),
-                    "event": EVENT_NAMES[kind] if 0 <= kind < len(EVENT_NAMES) else str(kind),
+                    "event": event_name(kind),
                     "reason": str(getattr(m, "reason", ""))})
     out.sort(key=lambda e: e["time_s"])
     return out

@@ -17,16 +17,16 @@ import math
 from collections.abc import Mapping
 
 import numpy as np
+from agility_sim.channels import TIME
+from agility_sim.units import DEG_RAD as DEG
 
 from agility_metrics.maneuver_metrics import (
     MetricResult,
     compute_maneuver_metrics,
     metric_context,
 )
-from agility_metrics.reduction.channels import TIME
 from agility_metrics.reduction.detect import TestPoint
 
-DEG = math.pi / 180.0
 TARGET_STEP_RAD = 5.0 * DEG
 #: the first phase name of each maneuver in the library (for the START event)
 FIRST_PHASE = {"combat_cycle": "turn", "loaded_roll": "stabilize", "power_transition": "dwell_max",

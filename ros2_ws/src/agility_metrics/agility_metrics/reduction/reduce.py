@@ -16,11 +16,11 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
+from agility_sim.channels import CHANNELS, TIME
 
 from agility_metrics.maneuver_metrics import MetricResult
 from agility_metrics.reduction import crosscheck, mapping
 from agility_metrics.reduction.channel_map import ChannelMap
-from agility_metrics.reduction.channels import CHANNELS, REQUIRED, TIME
 from agility_metrics.reduction.derive import Conditioning, Notes, derive, smooth_noisy
 from agility_metrics.reduction.detect import TestPoint, Thresholds, detect
 from agility_metrics.reduction.errors import ReductionError, UnreadableError
@@ -34,6 +34,14 @@ from agility_metrics.reduction.timeseries import (
     segments,
     split_limit,
 )
+
+#: The channels every reduction needs, directly or derivable (any one of each group).
+REQUIRED: tuple[tuple[str, ...], ...] = (
+    ("altitude_m",),
+    ("true_airspeed_mps", "mach", "calibrated_airspeed_mps"),
+    ("heading_rad", "north_m"),
+)
+
 
 RECORD_TIME = "_record_time"
 EPOCH_LIKE_S = 1e6  #: first stamps beyond this are epoch times; shown relative to the input

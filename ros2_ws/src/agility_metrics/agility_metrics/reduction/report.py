@@ -16,7 +16,10 @@ import math
 from pathlib import Path
 
 import numpy as np
+from agility_sim.units import FT_M as FT
+from agility_sim.units import KT_MPS as KT
 
+from agility_metrics.jsonio import to_jsonable
 from agility_metrics.reduction import derive, detect, mapping
 from agility_metrics.reduction.reduce import InputResult, Reduction, TestPointResult
 from agility_metrics.reduction.tables import (
@@ -26,8 +29,6 @@ from agility_metrics.reduction.tables import (
     test_point_rows,
 )
 
-FT = 0.3048
-KT = 1852.0 / 3600.0
 MAX_POINTS = 1500  #: per plotted series
 
 _CSS = """body{font-family:sans-serif;margin:2em;max-width:75em;color:#222}
@@ -35,12 +36,6 @@ table{border-collapse:collapse;margin:.5em 0}td,th{border:1px solid #bbb;padding
 font-size:90%;text-align:left}th{background:#eee}.bad{color:#b00}.ok{color:#070}
 .flag{color:#a50}section{border-top:2px solid #444;margin-top:2em}img{max-width:100%}
 code{background:#f4f4f4}"""
-
-
-def _jsonable(obj):
-    from agility_graph.cli.common import to_jsonable
-
-    return to_jsonable(obj)
 
 
 def write_tables(red: Reduction, out: Path) -> None:
@@ -54,7 +49,7 @@ def write_tables(red: Reduction, out: Path) -> None:
             for r in rows:
                 w.writerow({k: ("" if isinstance(v, float) and not math.isfinite(v) else v)
                             for k, v in r.items()})
-    (out / "reduction.json").write_text(json.dumps(_jsonable(reduction_dict(red)), indent=1,
+    (out / "reduction.json").write_text(json.dumps(to_jsonable(reduction_dict(red)), indent=1,
                                                    allow_nan=False) + "\n")
 
 

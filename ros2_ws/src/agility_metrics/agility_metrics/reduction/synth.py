@@ -20,11 +20,13 @@ import math
 from pathlib import Path
 
 import numpy as np
+from agility_sim.events import EventKind, event_dicts
+from agility_sim.units import FT_M as FT
+from agility_sim.units import KT_MPS as KT
+from agility_sim.units import LBF_N as LBF
 
-FT = 0.3048
-KT = 1852.0 / 3600.0
-LBF = 4.4482216152605
-EVENT_NAMES = ("START", "PHASE", "CAPTURE", "END", "ABORT")
+from agility_metrics.bag import topics
+
 MSG_DIR = Path(__file__).resolve().parents[3] / "agility_msgs" / "msg"
 
 #: measurement noise (1 sigma, SI) of a typical flight-test instrumentation fit
@@ -50,8 +52,7 @@ def _flight(name: str, items: tuple, mach: float | None) -> tuple[dict, tuple, d
     man = build_maneuver(name, dict(items), mach=mach)
     run = fly(man, load_aircraft("f99a"))
     h = {k: np.asarray(v, dtype=float) for k, v in run.single().items()}
-    ev = tuple({"time_s": float(e.time_s), "step": int(e.step), "phase": e.phase,
-                "event": EVENT_NAMES[e.event], "reason": e.reason} for e in run.events_of(0))
+    ev = tuple(event_dicts(run.events_of(0)))
     return h, ev, dict(man.params)
 
 
@@ -158,7 +159,7 @@ def project_messages(runs: list[tuple[str, dict, list[dict], dict]], metrics: bo
         doc = {"aircraft": {"name": ac.name, "source": ac.source, "text": ac.text},
                "maneuvers": [{"name": r[0]} for r in runs]}
         msg = make_msg(store, "std_msgs/msg/String", {"data": json.dumps(doc)})
-        out.append(("/agility/run_info", 0, store.serialize_cdr(msg, "std_msgs/msg/String")))
+        out.append((topics.RUN_INFO.name, 0, store.serialize_cdr(msg, "std_msgs/msg/String")))
     names = [f for f, _ in store.fielddefs["agility_msgs/msg/AircraftState"][1]]
     t_run = 0.0
     for index, (name, h, events, params) in enumerate(runs):
@@ -167,7 +168,7 @@ def project_messages(runs: list[tuple[str, dict, list[dict], dict]], metrics: bo
             tr = start + float(h["time_s"][i])
             vals = {f: h[f][i] for f in names if f in h}
             vals.update(header=_header(store, tr), maneuver_index=index, step=i)
-            out.append(("/aircraft_state", int(round(tr * 1e9)), store.serialize_cdr(
+            out.append((topics.STATE.name, int(round(tr * 1e9)), store.serialize_cdr(
                 make_msg(store, "agility_msgs/msg/AircraftState", vals),
                 "agility_msgs/msg/AircraftState")))
         for e in events:
@@ -175,9 +176,9 @@ def project_messages(runs: list[tuple[str, dict, list[dict], dict]], metrics: bo
             m = make_msg(store, "agility_msgs/msg/ManeuverEvent", {
                 "header": _header(store, tr, ""), "maneuver_index": index,
                 "step": e.get("step", 0), "time_s": e["time_s"], "maneuver": name,
-                "phase": e["phase"], "event": EVENT_NAMES.index(e["event"]),
+                "phase": e["phase"], "event": int(EventKind[e["event"]]),
                 "reason": e["reason"]})
-            out.append(("/maneuver_event", int(round(tr * 1e9)) + 1,
+            out.append((topics.EVENT.name, int(round(tr * 1e9)) + 1,
                         store.serialize_cdr(m, "agility_msgs/msg/ManeuverEvent")))
         end = start + float(h["time_s"][-1])
         if metrics:
@@ -188,17 +189,15 @@ def project_messages(runs: list[tuple[str, dict, list[dict], dict]], metrics: bo
                     "maneuver": name, "maneuver_index": index, "mach": r.mach,
                     "altitude_m": r.altitude_m, "load_factor": r.load_factor,
                     "window_start_s": r.window_start_s, "window_end_s": r.window_end_s})
-                out.append(("/agility_metric", int(round(end * 1e9)) + 2,
+                out.append((topics.METRIC.name, int(round(end * 1e9)) + 2,
                             store.serialize_cdr(m, "agility_msgs/msg/AgilityMetric")))
         t_run = end + gap_s
     out.sort(key=lambda m: m[1])
     return out
 
 
-PROJECT_TOPICS = {"/agility/run_info": "std_msgs/msg/String",
-                  "/aircraft_state": "agility_msgs/msg/AircraftState",
-                  "/maneuver_event": "agility_msgs/msg/ManeuverEvent",
-                  "/agility_metric": "agility_msgs/msg/AgilityMetric"}
+PROJECT_TOPICS = {t.name: t.type for t in (topics.RUN_INFO, topics.STATE, topics.EVENT,
+                                            topics.METRIC)}
 
 
 def write_messages(path: str | Path, messages: list[tuple[str, int, bytes]],

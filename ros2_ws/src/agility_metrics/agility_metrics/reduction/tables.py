@@ -4,18 +4,18 @@ from __future__ import annotations
 
 import math
 
-from agility_metrics.reduction.reduce import InputResult, Reduction, TestPointResult
+from agility_sim.units import DEG_RAD as DEG
+from agility_sim.units import FT_M as FT
+from agility_sim.units import KT_MPS as KT
+from agility_sim.units import PSF_PA
 
-FT = 0.3048
-KT = 1852.0 / 3600.0
-DEG = math.pi / 180.0
-G0 = 9.80665
+from agility_metrics.reduction.reduce import InputResult, Reduction, TestPointResult
 
 #: SI unit -> (display unit, divide the SI value by)
 _DISPLAY = {
     "m*s": ("ft*s", FT), "m": ("ft", FT), "m/s": ("ft/s", FT), "m/s^2": ("ft/s^2", FT),
     "m/s^3": ("ft/s^3", FT), "rad": ("deg", DEG), "rad/s": ("deg/s", DEG),
-    "rad/s^2": ("deg/s^2", DEG), "Pa": ("lb/ft^2", 47.880259), "1/(m*s)": ("1/(ft*s)", 1 / FT),
+    "rad/s^2": ("deg/s^2", DEG), "Pa": ("lb/ft^2", PSF_PA), "1/(m*s)": ("1/(ft*s)", 1 / FT),
     "1/(m^2*s^2)": ("1/(ft*s)^2", 1 / FT**2), "s": ("s", 1.0), "-": ("-", 1.0),
 }
 

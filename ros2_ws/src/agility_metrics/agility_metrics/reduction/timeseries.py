@@ -22,14 +22,13 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 
 import numpy as np
-
-from agility_metrics.reduction.channels import CHANNELS, TIME
+from agility_sim.channels import CHANNELS, TIME
+from agility_sim.units import G0_MPS2 as _G
 
 GAP_MIN_S = 0.1
 GAP_MIN_SAMPLES = 3.0
 SPLIT_MIN_S = 2.0
 SPLIT_MIN_SAMPLES = 50.0
-_G = 9.80665
 
 
 @dataclass

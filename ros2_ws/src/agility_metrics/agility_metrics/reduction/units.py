@@ -9,7 +9,8 @@ from __future__ import annotations
 
 from typing import NamedTuple
 
-from agility_sim.units import DEG_RAD, FT_M, KT_MPS, LB_KG, LBF_N, PSF_PA
+from agility_sim.units import DEG_RAD, FT_M, KT_MPS, LB_KG, LBF_N, NMI_M, PSF_PA
+from agility_sim.units import G0_MPS2 as _G0
 
 from agility_metrics.reduction.errors import ChannelMapError
 
@@ -22,7 +23,6 @@ class Unit(NamedTuple):
     si: str
 
 
-_G0 = 9.80665
 _TABLE: dict[str, Unit] = {}
 
 
@@ -36,7 +36,7 @@ _add("m meter meters metre metres", 1.0, "m")
 _add("km", 1000.0, "m")
 _add("ft feet foot", FT_M, "m")
 _add("kft", 1000.0 * FT_M, "m")
-_add("nmi NM nm", 1852.0, "m")
+_add("nmi NM nm", NMI_M, "m")
 # speed
 _add("m/s mps m_s", 1.0, "m/s")
 _add("ft/s fps ft_s", FT_M, "m/s")

@@ -15,12 +15,14 @@ import json
 from pathlib import Path
 
 import numpy as np
+from agility_sim.events import EventKind, event_dicts
+
+from agility_metrics.bag import topics
 
 BAG_SUBDIR = "bag"
-STATE_TOPIC = "/agility/state"
-EVENT_TOPIC = "/agility/event"
-INFO_TOPIC = "/agility/run_info"
-EVENT_CODES = {"START": 0, "PHASE": 1, "CAPTURE": 2, "END": 3, "ABORT": 4}
+STATE_TOPIC = topics.STATE.name
+EVENT_TOPIC = topics.EVENT.name
+INFO_TOPIC = topics.RUN_INFO.name
 
 
 def available() -> bool:
@@ -124,7 +126,7 @@ def write_bag(path: str | Path, rec, aircraft=None) -> Path:
             t = float(e["time_s"])
             msg = Event(header=Header(stamp=_stamp(store, t), frame_id="ned"), maneuver_index=0,
                         step=int(e["step"]), time_s=t, maneuver=rec.spec.maneuver,
-                        phase=e["phase"], event=EVENT_CODES[e["event"]], reason=e["reason"])
+                        phase=e["phase"], event=int(EventKind[e["event"]]), reason=e["reason"])
             w.write(EVENT_TOPIC, int(round(t * 1e9)),
                     store.serialize_cdr(msg, "agility_msgs/msg/ManeuverEvent"))
     except BaseException:
@@ -162,7 +164,4 @@ def read_events(path: Path) -> list[dict]:
     from agility_metrics.bag import open_bag, read_run
 
     runs = read_run(open_bag(path))
-    names = {v: k for k, v in EVENT_CODES.items()}
-    return [{"time_s": float(e.time_s), "step": int(e.step), "phase": e.phase,
-             "event": names.get(int(e.event), str(e.event)), "reason": e.reason}
-            for e in (runs[0].events if runs else [])]
+    return event_dicts(runs[0].events if runs else [])

@@ -3,7 +3,8 @@
 * Finished runs (a record with the same content key) are reused, so a rerun resumes.
 * Headless: batches (see :mod:`headless`) are spread over ``jobs`` worker processes.
 * Graph: every run is one node-graph flight recorded to a bag, ``jobs`` at a time, each
-  worker process in its own ROS domain.
+  worker process in its own ROS domain. The flyer of a graph run is given by the caller
+  (``agility_graph.study_run.fly_spec``): the study itself knows nothing of ROS.
 * A run that fails is recorded as failed with its reason; the others continue.
 """
 
@@ -18,8 +19,10 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from agility_metrics.study.matrix import RunSpec
-from agility_metrics.study.records import RunRecord, is_finished, write_record
+from agility_metrics.study.records import RunRecord, is_finished, record_of, write_record
 
+#: flies one run through the node graph: (spec, aircraft name, bags dir, dt [s]) -> record
+GraphFlyer = Callable[[RunSpec, str, Path, float], RunRecord]
 #: ROS domain ids for graph workers: 1..101 (higher ids collide with Linux's ephemeral
 #: ports under Fast DDS, and discovery then fails)
 DOMAIN_RANGE = range(1, 102)
@@ -27,7 +30,7 @@ DOMAIN_RANGE = range(1, 102)
 
 #: graph attempts per run (a graph-level failure is retried in another domain)
 GRAPH_ATTEMPTS = 2
-#: reasons of graph-level failures (launcher crash/missing reports; graphrun's wording)
+#: reasons of graph-level failures (launcher crash/missing reports; study_run's wording)
 TRANSIENT = ("discovery", "node ", "metrics missing", "no bag recorded", "interrupted")
 
 
@@ -51,20 +54,6 @@ class Outcome:
 
 def _failed(spec: RunSpec, aircraft: str, mode: str, reason: str) -> RunRecord:
     return RunRecord(spec, "failed", reason, aircraft, 0.0, mode, 0.0)
-
-
-def record_of(flown, aircraft_name: str, mode: str, dt_s: float, measure: bool = True,
-              aircraft=None, bag: str = "") -> RunRecord:
-    """A run record from a flight: outputs and (optionally) its metrics, measured now."""
-    from agility_metrics.study.measure import measure_run
-    from agility_metrics.trajectory import trajectory_outputs
-
-    status = "completed" if flown.completed else "aborted"
-    rec = RunRecord(flown.spec, status, flown.reason, aircraft_name, dt_s, mode, flown.wall_s,
-                    flown.history, flown.events, {}, trajectory_outputs(flown.history), bag)
-    if measure:
-        rec.metrics = measure_run(rec, aircraft)
-    return rec
 
 
 def headless_worker(specs: Sequence[RunSpec], aircraft_name: str, bags: str, dt_s: float,
@@ -106,18 +95,16 @@ def headless_worker(specs: Sequence[RunSpec], aircraft_name: str, bags: str, dt_
     return out
 
 
-def graph_worker(spec: RunSpec, aircraft_name: str, bags: str, dt_s: float,
+def graph_worker(spec: RunSpec, aircraft_name: str, bags: str, dt_s: float, fly: GraphFlyer,
                  domain: int) -> list[Outcome]:
-    """Fly one run through the node graph in the ROS domain ``domain`` (this worker's)."""
+    """Fly one run through the node graph (``fly``) in the ROS domain ``domain``."""
     saved = {k: os.environ.get(k) for k in ("ROS_DOMAIN_ID", "ROS_AUTOMATIC_DISCOVERY_RANGE")}
     os.environ["ROS_DOMAIN_ID"] = str(domain)
     os.environ.setdefault("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
-    from agility_metrics.study import graphrun
-
     try:
         for attempt in range(GRAPH_ATTEMPTS):
             try:
-                rec = graphrun.fly_spec(spec, aircraft_name, Path(bags), dt_s)
+                rec = fly(spec, aircraft_name, Path(bags), dt_s)
             except Exception as exc:  # noqa: BLE001
                 rec = _failed(spec, aircraft_name, "graph", f"{type(exc).__name__}: {exc}")
             if rec.status != "failed" or not rec.reason.startswith(TRANSIENT):
@@ -139,11 +126,14 @@ def graph_worker(spec: RunSpec, aircraft_name: str, bags: str, dt_s: float,
 def run_matrix(specs: Sequence[RunSpec], bags: str | Path, aircraft: str = "f99a",
                jobs: int | None = None, headless: bool = True, dt_s: float = 0.01,
                resume: bool = True, progress: Callable[[Outcome], None] | None = None,
-               write_bags: bool = True) -> list[Outcome]:
+               write_bags: bool = True, fly_graph: GraphFlyer | None = None) -> list[Outcome]:
     """Fly every run not yet finished under ``bags``; report each outcome as it arrives.
 
     ``write_bags=False`` (headless only) keeps just the records (history.npz), for timing.
+    ``fly_graph`` flies one run through the node graph (needed unless ``headless``).
     """
+    if not headless and fly_graph is None:
+        raise ValueError("graph runs need a graph flyer (agility_graph.study_run.fly_spec)")
     bags = str(bags)
     Path(bags).mkdir(parents=True, exist_ok=True)
     outcomes: list[Outcome] = []
@@ -165,7 +155,7 @@ def run_matrix(specs: Sequence[RunSpec], bags: str | Path, aircraft: str = "f99a
         tasks = [(headless_worker, (g, aircraft, bags, dt_s, write_bags))
                  for g in group_runs(todo, size)]
     else:
-        tasks = [(graph_worker, (s, aircraft, bags, dt_s)) for s in todo]
+        tasks = [(graph_worker, (s, aircraft, bags, dt_s, fly_graph)) for s in todo]
     if not tasks:
         return outcomes
     domains = worker_domains(jobs)

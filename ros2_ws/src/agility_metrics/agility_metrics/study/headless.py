@@ -13,8 +13,8 @@ from dataclasses import dataclass
 
 import numpy as np
 from agility_sim.aircraft import Aircraft
+from agility_sim.events import event_dict
 from agility_sim.maneuvers import build_maneuver, fly
-from agility_sim.maneuvers.runner import EVENT_NAMES, Event
 from agility_sim.state import Design
 
 from agility_metrics.study.matrix import RunSpec
@@ -35,11 +35,6 @@ class Flown:
     completed: bool
     reason: str
     wall_s: float
-
-
-def event_dict(e: Event) -> dict:
-    return {"time_s": e.time_s, "step": e.step, "phase": e.phase,
-            "event": EVENT_NAMES[e.event], "reason": e.reason}
 
 
 def batch_key(spec: RunSpec) -> tuple:

@@ -20,7 +20,7 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from agility_sim.units import FT_M, KT_MPS, LBF_N
+from agility_sim.units import FT_M, LBF_N
 
 #: the axial agility's transition time as the thesis took it (point_metrics.AA_TRANSITIONS):
 #: Tables 10-12 at a point (2.0 s: Table 10's 190.7 ft/s^2 is our 381 ft/s Delta P_s over
@@ -71,9 +71,9 @@ def point_rows(rec, aircraft) -> dict[str, dict]:
         out["eidetics_axial_eq3"] = _e(d["axial_agility_eq3_mps2"], "m/s^2",
                                        f"{src} (transition='eq3')")
         out["mcatee_turn_rate"] = _e(d["mcatee_turn_rate_rad_s"], "rad/s", src)
-        out["mcatee_bleed_rate"] = _e(np.asarray(d["mcatee_bleed_rate_kcas_s"]) * KT_MPS, "m/s^2",
+        out["mcatee_bleed_rate"] = _e(d["mcatee_bleed_rate_mps2"], "m/s^2",
                                       src, "dV_CAS/dt at max g")
-        out["mcatee_accel_rate"] = _e(np.asarray(d["mcatee_accel_1g_kcas_s"]) * KT_MPS, "m/s^2",
+        out["mcatee_accel_rate"] = _e(d["mcatee_accel_1g_mps2"], "m/s^2",
                                       src, "dV_CAS/dt at 1 g")
         out["mitchell_t_roll"] = _e(d["mitchell_t_roll_s"], "s", src,
                                     "90 deg over the roll-rate limit at the available N_z")

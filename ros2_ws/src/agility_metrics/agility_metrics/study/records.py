@@ -17,7 +17,10 @@ from pathlib import Path
 
 import numpy as np
 
+from agility_metrics.jsonio import to_jsonable
 from agility_metrics.study.matrix import RunSpec
+from agility_metrics.study.measure import measure_run
+from agility_metrics.trajectory import trajectory_outputs
 
 RECORD_FILE = "study_run.json"
 HISTORY_FILE = "history.npz"
@@ -49,21 +52,6 @@ class RunRecord:
                 "metrics": self.metrics, "outputs": self.outputs, "bag": self.bag}
 
 
-def _clean(obj):
-    if isinstance(obj, dict):
-        return {str(k): _clean(v) for k, v in obj.items()}
-    if isinstance(obj, (list, tuple)):
-        return [_clean(v) for v in obj]
-    if isinstance(obj, (np.floating, float)):
-        f = float(obj)
-        return f if math.isfinite(f) else None
-    if isinstance(obj, (np.integer,)):
-        return int(obj)
-    if isinstance(obj, np.bool_):
-        return bool(obj)
-    return obj
-
-
 def run_dir(root: str | Path, run_id: str) -> Path:
     return Path(root) / run_id
 
@@ -77,7 +65,7 @@ def write_record(root: str | Path, rec: RunRecord) -> Path:
         np.savez_compressed(tmp, **{k: np.asarray(v) for k, v in rec.history.items()})
         os.replace(tmp, d / HISTORY_FILE)
     tmp = d / (RECORD_FILE + ".tmp")
-    tmp.write_text(json.dumps(_clean(rec.meta()), indent=1, allow_nan=False))
+    tmp.write_text(json.dumps(to_jsonable(rec.meta()), indent=1, allow_nan=False))
     os.replace(tmp, d / RECORD_FILE)
     return d
 
@@ -137,3 +125,14 @@ def list_runs(root: str | Path) -> list[Path]:
     """Every run directory under ``root`` with a record, sorted by name."""
     root = Path(root)
     return sorted(p.parent for p in root.glob(f"*/{RECORD_FILE}"))
+
+
+def record_of(flown, aircraft_name: str, mode: str, dt_s: float, measure: bool = True,
+              aircraft=None, bag: str = "") -> RunRecord:
+    """A run record from a flight: outputs and (optionally) its metrics, measured now."""
+    status = "completed" if flown.completed else "aborted"
+    rec = RunRecord(flown.spec, status, flown.reason, aircraft_name, dt_s, mode, flown.wall_s,
+                    flown.history, flown.events, {}, trajectory_outputs(flown.history), bag)
+    if measure:
+        rec.metrics = measure_run(rec, aircraft)
+    return rec

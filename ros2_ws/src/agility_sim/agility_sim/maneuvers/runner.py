@@ -13,14 +13,12 @@ from typing import NamedTuple
 import numpy as np
 
 from agility_sim.aircraft import Aircraft
+from agility_sim.events import EventKind
 from agility_sim.maneuvers.laws import Context
 from agility_sim.maneuvers.library import Maneuver
 from agility_sim.sim import Outputs, Simulation, end_reason
 from agility_sim.state import FLAG_ENDED, Commands, Design, SimState, make_commands
 from agility_sim.units import FT_M, LBF_N
-
-EVENT_START, EVENT_PHASE, EVENT_CAPTURE, EVENT_END, EVENT_ABORT = range(5)
-EVENT_NAMES = ("START", "PHASE", "CAPTURE", "END", "ABORT")
 
 
 class Event(NamedTuple):
@@ -31,7 +29,7 @@ class Event(NamedTuple):
     index: int  #: aircraft index in the batch (0 for a single run)
     maneuver: str
     phase: str
-    event: int
+    event: int  #: an EventKind value
     reason: str
 
 
@@ -59,13 +57,13 @@ class ManeuverRunner:
                            command_bank_rad=np.asarray(out.bank_angle_rad, float).copy(),
                            dt_s=self.dt_s)
         first = self.maneuver.segments[0].name
-        return [self._event(out, i, first, EVENT_START, "maneuver started")
+        return [self._event(out, i, first, EventKind.START, "maneuver started")
                 for i in range(int(np.prod(shape)))]
 
     def _event(self, out: Outputs, i: int, phase: str, kind: int, reason: str) -> Event:
         step = int(np.ravel(np.round(out.time_s / self.dt_s))[i])
-        return Event(step, float(np.ravel(out.time_s)[i]), i, self.maneuver.name, phase, kind,
-                     reason)
+        return Event(step, float(np.ravel(out.time_s)[i]), i, self.maneuver.name, phase,
+                     int(kind), reason)
 
     def update(self, out: Outputs) -> tuple[Commands, list[Event]]:
         """Check triggers at ``out``, move on segments, and return the next commands."""
@@ -75,13 +73,13 @@ class ManeuverRunner:
         ended = ((np.asarray(out.flags) & FLAG_ENDED) != 0) & ~self.done
         for i in np.flatnonzero(np.ravel(ended)):
             phase = segs[int(np.ravel(self.segment)[i])].name
-            events.append(self._event(out, i, phase, EVENT_ABORT,
+            events.append(self._event(out, i, phase, EventKind.ABORT,
                                       end_reason(int(np.ravel(out.flags)[i]))))
         timeout = (out.time_s - ctx.start.time_s >= self.maneuver.params["max_time_s"] - 1e-9)
         timeout = timeout & ~self.done & ~ended
         for i in np.flatnonzero(np.ravel(timeout)):
             phase = segs[int(np.ravel(self.segment)[i])].name
-            events.append(self._event(out, i, phase, EVENT_ABORT, "time limit reached"))
+            events.append(self._event(out, i, phase, EventKind.ABORT, "time limit reached"))
         self.done = self.done | ended | timeout
 
         # Each aircraft makes at most one transition per step (its events stay ordered), and
@@ -103,11 +101,11 @@ class ManeuverRunner:
             for i in np.flatnonzero(np.ravel(fired)):
                 reason = seg.until.describe()
                 if seg.capture:
-                    events.append(self._event(out, i, seg.name, EVENT_CAPTURE, reason))
+                    events.append(self._event(out, i, seg.name, EventKind.CAPTURE, reason))
                 if j + 1 < len(segs):
-                    events.append(self._event(out, i, segs[j + 1].name, EVENT_PHASE, reason))
+                    events.append(self._event(out, i, segs[j + 1].name, EventKind.PHASE, reason))
                 else:
-                    events.append(self._event(out, i, seg.name, EVENT_END, reason))
+                    events.append(self._event(out, i, seg.name, EventKind.END, reason))
             last = fired & (j + 1 >= len(segs))
             self.done = self.done | last
             self.segment = np.where(fired & ~last, j + 1, self.segment)
@@ -241,8 +239,8 @@ def fly(maneuver: Maneuver, aircraft: Aircraft, dt_s: float = 0.01, mach=None,
     completed = np.zeros(end_step.size, dtype=bool)
     reasons = [""] * end_step.size
     for e in events:
-        if e.event in (EVENT_END, EVENT_ABORT):
-            completed[e.index] = e.event == EVENT_END
+        if e.event in (EventKind.END, EventKind.ABORT):
+            completed[e.index] = e.event == EventKind.END
             reasons[e.index] = e.reason
     return FlightRun(maneuver, aircraft, dt_s, history, events, end_step,
                      completed.reshape(end_step.shape), reasons)

@@ -1,8 +1,9 @@
-"""The project's time-history channels: names, SI units and what kind of signal each is.
+"""The state channels, in one place: names, SI units and what kind of signal each is.
 
-A time history is a mapping of these names (plus ``time_s``) to numpy arrays; they are
-the fields of ``agility_sim.sim.Outputs`` and of ``agility_msgs/msg/AircraftState``.
-``kind`` drives the smoother's noise floor and how a channel is resampled:
+A time history is a mapping of these names (plus ``time_s``) to numpy arrays. They are the
+fields of :class:`agility_sim.sim.Outputs` and of ``agility_msgs/msg/AircraftState``, in
+this order (a test checks that the three agree). ``kind`` drives the reduction's smoother
+noise floor and how a channel is resampled:
 
 - ``position``, ``length``, ``speed``, ``angle``, ``rate``, ``load``, ``force``, ``ratio``:
   continuous signals, linearly interpolated, smoothed when noisy;
@@ -57,21 +58,6 @@ _ROWS = [
 
 CHANNELS: dict[str, Channel] = {r[0]: Channel(*r) for r in _ROWS}
 TIME = "time_s"
-#: The channels every reduction needs, directly or derivable (any one of each group).
-REQUIRED: tuple[tuple[str, ...], ...] = (
-    ("altitude_m",),
-    ("true_airspeed_mps", "mach", "calibrated_airspeed_mps"),
-    ("heading_rad", "north_m"),
-)
-
-#: Noise floor per kind [SI]: a channel whose estimated white-noise level exceeds it is
-#: smoothed. Clean simulated data at 20-100 Hz stays far below these.
-NOISE_FLOOR: dict[str, float] = {
-    "position": 0.05, "length": 0.05, "speed": 0.02, "ratio": 1e-4, "angle": 2e-4,
-    "rate": 1e-3, "load": 2e-3, "force": 50.0,
-}
-
-
 def si_units(name: str) -> str:
     """SI unit of a channel (``s`` for time)."""
     return "s" if name == TIME else CHANNELS[name].units

@@ -1,4 +1,5 @@
-"""One study run through the node graph (agility_graph.launcher), recorded to a bag.
+"""One study run through the node graph (the launcher), recorded to a bag: the flyer that
+``agility study --graph`` gives :func:`agility_metrics.study.driver.run_matrix`.
 
 The launcher starts the graph's processes in this process's ROS domain (the driver gives
 every worker its own), flies the run's one-maneuver card, records ``<run>/bag`` and stops
@@ -12,8 +13,14 @@ import shutil
 import time
 from pathlib import Path
 
+from agility_metrics.study import bagio
+from agility_metrics.study.headless import Flown
 from agility_metrics.study.matrix import RunSpec
-from agility_metrics.study.records import RunRecord
+from agility_metrics.study.records import RunRecord, record_of
+from agility_sim.aircraft import load_aircraft
+from agility_sim.card import CardEntry
+
+from agility_graph.launcher import METRIC_FAMILIES, run_card
 
 #: metric families of the graph (all of the launcher's by default)
 FAMILIES: tuple[str, ...] | None = None
@@ -23,14 +30,6 @@ def fly_spec(spec: RunSpec, aircraft_name: str, bags: Path, dt_s: float = 0.01,
              families: tuple[str, ...] | None = None) -> RunRecord:
     """Fly ``spec`` through the graph; the run's record (status failed if the graph was not
     healthy or the maneuver produced no data)."""
-    from agility_graph.launcher import METRIC_FAMILIES, run_card
-    from agility_sim.aircraft import load_aircraft
-    from agility_sim.card import CardEntry
-
-    from agility_metrics.study import bagio
-    from agility_metrics.study.driver import record_of
-    from agility_metrics.study.headless import Flown
-
     run_dir = Path(bags) / spec.run_id
     bag = run_dir / bagio.BAG_SUBDIR
     if bag.exists():

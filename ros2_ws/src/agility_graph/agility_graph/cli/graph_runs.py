@@ -1,0 +1,107 @@
+"""The command line's graph runs: ``fly --graph``, the bag summaries that ``fly``, ``demo``
+and ``replay`` print, and the lines they print while a graph runs.
+
+A summary of a recorded maneuver has the headless run's shape (:func:`summary.run_summary`),
+with the ``metrics`` object taken from the live AgilityMetric messages or from the bag.
+"""
+
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+
+import numpy as np
+from agility_metrics.bag.errors import BagError
+from agility_metrics.bag.reader import open_bag, read_run
+from agility_sim.card import aircraft_from_info, card_from_info, entry_of
+from agility_sim.events import EventKind, is_closing
+from agility_sim.maneuvers.runner import Event, FlightRun
+
+from agility_graph.cli.common import fail, print_json
+from agility_graph.cli.summary import print_summary, run_summary, write_csv
+from agility_graph.convert import metrics_json, results_from_msgs
+from agility_graph.launcher import GraphResult, LaunchError, default_bag, run_card
+
+
+def print_metrics_line(msg) -> None:
+    items = ", ".join(f"{m.name} {m.value:.6g} {m.units}" + ("" if m.valid else " (invalid)")
+                      for m in msg.metrics)
+    print(f"  [{msg.node}] {msg.maneuver}: {items or '(none for this maneuver)'}", flush=True)
+
+
+def report_problems(result: GraphResult) -> None:
+    for c in result.crashes:
+        sys.stderr.write(f"agility: {c}\n")
+    for m in result.missing:
+        sys.stderr.write(f"agility: metrics missing from {m}\n")
+
+
+def fly_graph(args, ac, man) -> int:
+    """``agility fly MANEUVER`` through the node graph (see ``fly --help``)."""
+    bag = Path(args.bag).resolve() if args.bag else default_bag(man.name)
+    if bag.exists():
+        fail(f"--bag {bag}: exists already; give a new bag directory")
+    if not args.json:
+        mode = "real time" if args.realtime else "fast-time lockstep"
+        print(f"{man.name} on {ac.name} through the node graph ({mode}); recording to {bag}",
+              flush=True)
+    try:
+        result = run_card([entry_of(man)], args.aircraft, bag, dt_s=args.dt,
+                          realtime=args.realtime, quiet=bool(args.json),
+                          on_metrics=None if args.json else print_metrics_line)
+    except LaunchError as exc:
+        fail(str(exc))
+    report_problems(result)
+    if result.interrupted:
+        return 130
+    summaries = summaries_from_bag(bag, result, recover=not result.ok)
+    if getattr(args, "csv", None) and summaries:
+        write_csv(args.csv, read_run(open_bag(bag, recover=not result.ok))[0].history)
+    if args.json:
+        out = summaries[0] if summaries else {"maneuver": man.name, "completed": False}
+        out["bag"] = str(bag)
+        out["graph_ok"] = result.ok
+        print_json(out)
+    elif summaries:
+        print_summary(summaries[0])
+        print(f"  bag: {bag}")
+    if not result.ok:
+        return 1
+    return 0 if summaries and summaries[0]["completed"] else 1
+
+
+def summaries_from_bag(bag: Path, result: GraphResult | None = None,
+                       recover: bool = False) -> list[dict]:
+    """The headless-style summary of each maneuver of a recorded run, with the ``metrics``
+    object taken from the live AgilityMetric messages (``result``) or from the bag."""
+    try:
+        b = open_bag(bag, recover=recover)
+    except BagError as exc:
+        sys.stderr.write(f"agility: {exc}\n")
+        return []
+    return run_summaries(b, result)
+
+
+def run_summaries(b, result: GraphResult | None = None) -> list[dict]:
+    info = b.run_info()
+    ac = aircraft_from_info(info)
+    card = card_from_info(info)
+    out = []
+    for rec in read_run(b):
+        if rec.index >= len(card) or not len(rec.history["time_s"]):
+            continue
+        man = card[rec.index].build()
+        events = [Event(int(e.step), float(e.time_s), 0, str(e.maneuver), str(e.phase),
+                        int(e.event), str(e.reason)) for e in rec.events]
+        ends = [e for e in events if is_closing(e)]
+        end_step = np.int64(len(rec.history["time_s"]) - 1)
+        run = FlightRun(man, ac, float(info.get("dt_s", 0.01)), rec.history, events, end_step,
+                        np.array(bool(ends and ends[-1].event == EventKind.END)),
+                        [ends[-1].reason if ends else "not finished (bag truncated)"])
+        s = run_summary(run, rec.history)
+        live = result.metrics(rec.index) if result is not None else {
+            str(m.name): m for node in sorted(rec.metrics) for m in rec.metrics[node]}
+        s["metrics"] = metrics_json(results_from_msgs(live.values()))
+        s["maneuver_index"] = rec.index
+        out.append(s)
+    return out
