@@ -4,9 +4,9 @@ the ROS-free layers never load ROS.
 Layers, lowest first (a module may import its own layer and the ones below it):
 
 0. core: ``agility_sim`` (the flight-dynamics core, units, events, channels, card);
-1. metric library: ``agility_metrics`` outside ``bag``, ``reduction``, ``study``, ``envelope``;
+1. metric library: ``agility_metrics`` outside ``bag`` and the offline analysis;
 2. bag I/O: ``agility_metrics.bag``;
-3. offline analysis: ``agility_metrics.reduction``, ``.study``, ``.envelope``;
+3. offline analysis: ``agility_metrics.reduction``, ``.study``, ``.envelope``, ``.sweep``;
 4. graph: ``agility_graph`` (rclpy nodes, launcher) outside ``cli``;
 5. command line: ``agility_graph.cli``.
 
@@ -54,7 +54,7 @@ def layer(name: str) -> int:
     if name.startswith("agility_graph"):
         return 4
     sub = name.split(".")[1] if "." in name else ""
-    return {"bag": 2, "reduction": 3, "study": 3, "envelope": 3}.get(sub, 1)
+    return {"bag": 2, "reduction": 3, "study": 3, "envelope": 3, "sweep": 3}.get(sub, 1)
 
 
 def imports_of(name: str) -> list[tuple[str, int]]:

@@ -18,22 +18,12 @@ import itertools
 
 import numpy as np
 
-from agility_metrics.sweep.spec import SCALE_FACTORS, SweepSpec
-
-
-def points_count(spec: SweepSpec) -> int:
-    k = len(spec.parameters)
-    if spec.method == "one_at_a_time":
-        return 1 + sum(len([lv for lv in p.levels_pct if lv != 0.0]) for p in spec.parameters)
-    if spec.method == "full_factorial":
-        return spec.levels ** k
-    if spec.method == "latin_hypercube":
-        return spec.samples
-    return spec.samples * (k + 2)
-
-
-def design_count(spec: SweepSpec) -> int:
-    return points_count(spec) * len(spec.aircraft)
+from agility_metrics.sweep.spec import (  # noqa: F401 - the counts are read from here too
+    SCALE_FACTORS,
+    SweepSpec,
+    design_count,
+    points_count,
+)
 
 
 def _unit_points(spec: SweepSpec) -> tuple[np.ndarray, dict[str, list]]:

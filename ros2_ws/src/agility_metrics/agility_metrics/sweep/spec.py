@@ -289,12 +289,25 @@ def parse_spec(data, source: str = "<spec>") -> SweepSpec:
     dt = c.number(run.get("dt_s", 0.01), "run.dt_s", 1e-4, 0.1)
     spec = SweepSpec(name, tuple(acs), mach, alt, maneuvers, tuple(pm), params, method,
                      levels, samples, seed, batch, dt, source)
-    from agility_metrics.sweep.design import design_count
-
     n = design_count(spec)
     if n > MAX_DESIGNS:
         raise c.fail("design", f"{n} designs; at most {MAX_DESIGNS}")
     return spec
+
+
+def points_count(spec: SweepSpec) -> int:
+    k = len(spec.parameters)
+    if spec.method == "one_at_a_time":
+        return 1 + sum(len([lv for lv in p.levels_pct if lv != 0.0]) for p in spec.parameters)
+    if spec.method == "full_factorial":
+        return spec.levels ** k
+    if spec.method == "latin_hypercube":
+        return spec.samples
+    return spec.samples * (k + 2)
+
+
+def design_count(spec: SweepSpec) -> int:
+    return points_count(spec) * len(spec.aircraft)
 
 
 def load_spec(path_or_name: str) -> SweepSpec:
