@@ -95,17 +95,24 @@ def load_factor_limits(ac: Aircraft, dynamic_pressure_pa, mach, weight_n, wing_a
 
 
 def trim_coefficients(coefficients, clamped, dynamic_pressure_pa, load_factor, weight_n,
-                      speedbrake, wing_area_m2, thrust_n=None) -> AeroState:
+                      speedbrake, wing_area_m2, thrust_n=None, polar=None,
+                      mach=None) -> AeroState:
     """Lift L = N_z W, alpha from the linear lift curve, drag from the parabolic polar, with
     the AERO_FIELDS coefficients at the Mach already looked up. ``thrust_n`` given means the
     polar is on the normal-force coefficient C_N (pass it when the aircraft's basis is
-    normal_force)."""
+    normal_force). ``polar`` (the aircraft's ``drag_polar``, a table of C_D against |C| and
+    Mach) replaces C_D0 + K C^2 when given, looked up at ``mach``."""
     cla, _, cd0, k, cdsb = coefficients
     qs = dynamic_pressure_pa * wing_area_m2
     cl = load_factor * weight_n / qs
     alpha = cl / cla
     c = cl if thrust_n is None else cl + thrust_n * np.sin(alpha) / qs
-    cd = cd0 + k * c**2 + cdsb * speedbrake
+    if polar is None:
+        cd = cd0 + k * c**2 + cdsb * speedbrake
+    else:
+        (cd_clean,), polar_clamped = polar.fields(np.abs(c), mach)
+        cd = cd_clean + cdsb * speedbrake
+        clamped = clamped | polar_clamped
     return AeroState(alpha, cl, cd, qs * cl, qs * cd, clamped)
 
 
@@ -119,4 +126,5 @@ def trim_normal(ac: Aircraft, dynamic_pressure_pa, mach, normal_load_factor, wei
                                   _NEWTON_STEPS)
     return trim_coefficients(coefficients, clamped, dynamic_pressure_pa, lift_factor, weight_n,
                              speedbrake, wing_area_m2,
-                             thrust_n if ac.drag_on_normal_force else None)
+                             thrust_n if ac.drag_on_normal_force else None,
+                             ac.drag_polar, mach)

@@ -32,6 +32,7 @@ FIELD_KINDS = {
     "configuration.alpha_max": "angle",
     "aerodynamics.lift_curve_slope": "per angle",
     **{f"aerodynamics.{f}": "dimensionless" for f in AERO_FIELDS[1:]},
+    "aerodynamics.drag_polar": "dimensionless",
     "propulsion.altitude": "length",
     **{f"propulsion.{f}": "force" for f in THRUST_FIELDS},
     "propulsion.tsfc_max": "rate", "propulsion.tsfc_mil": "rate",
@@ -72,6 +73,9 @@ class Aircraft:
     #: One of INDUCED_DRAG_BASES; optional in the file (``aerodynamics.induced_drag_basis``),
     #: default "lift".
     induced_drag_basis: str = "lift"
+    #: Optional tabulated clean polar C_D(|C|, Mach) replacing C_D0 + K C^2
+    #: (``aerodynamics.drag_polar``); None: the parabolic polar.
+    drag_polar: Table2D | None = None
 
     @property
     def drag_on_normal_force(self) -> bool:
@@ -225,6 +229,13 @@ def parse_aircraft(data: object, source: str, text: str = "") -> Aircraft:
                                 f"{basis!r} is not allowed; allowed: "
                                 + ", ".join(INDUCED_DRAG_BASES))
 
+    polar = None
+    if "drag_polar" in (data.get("aerodynamics") or {}):
+        c_axis = r.axis("aerodynamics.drag_polar.lift_coefficient", 0.0, 10.0)
+        m_axis = r.axis("aerodynamics.drag_polar.mach", 0.0, 10.0)
+        polar = Table2D(c_axis, m_axis, r.table("aerodynamics.drag_polar",
+                                                (c_axis.size, m_axis.size), 0.0, 5.0))
+
     alt = r.axis("propulsion.altitude", -2000.0, 100000.0)
     mach_prop = r.axis("propulsion.mach", 0.0, 10.0)
     shape_prop = (alt.size, mach_prop.size)
@@ -266,6 +277,7 @@ def parse_aircraft(data: object, source: str, text: str = "") -> Aircraft:
                               if "ps_transition_time" in (data.get("controls") or {})
                               else r.quantity("controls.spool_time", 1e-3, 100.0)),
         induced_drag_basis=basis,
+        drag_polar=polar,
     )
     idle, mil, mx = thrust
     if np.any(idle > mil):

@@ -221,7 +221,8 @@ class Simulation:
         n = np.minimum(np.maximum(n, n_lo), n_hi)
         q = qs / self.wing_area_m2
         aero = aerodynamics.trim_coefficients(coef, c_aero, q, n, w, sb, self.wing_area_m2,
-                                              t if ac.drag_on_normal_force else None)
+                                              t if ac.drag_on_normal_force else None,
+                                              ac.drag_polar, mach)
         rates = derivatives(v, gam, psi, w, None, n, t, aero.drag_n, aero.angle_of_attack_rad,
                             fuel, bank_cos_sin=bank_cos_sin)
         return rates, c_aero | c_prop
@@ -311,7 +312,8 @@ class Simulation:
         q = 0.5 * rho * v**2
         aero = aerodynamics.trim_coefficients(coef, c_aero, q, n, w, state.speedbrake,
                                               self.wing_area_m2,
-                                              t if ac.drag_on_normal_force else None)
+                                              t if ac.drag_on_normal_force else None,
+                                              ac.drag_polar, mach)
         a, gam, phi = aero.angle_of_attack_rad, state.flight_path_angle_rad, state.bank_angle_rad
         theta = np.arcsin(np.clip(np.cos(a) * np.sin(gam) + np.sin(a) * np.cos(gam) * np.cos(phi),
                                   -1.0, 1.0))

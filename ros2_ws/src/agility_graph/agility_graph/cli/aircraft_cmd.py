@@ -1,0 +1,65 @@
+"""``agility aircraft``: list the aircraft, import a JSBSim model as an aircraft file."""
+
+from __future__ import annotations
+
+import sys
+
+from agility_sim.aircraft import BUNDLED_DIR, load_aircraft
+
+
+def register(sub) -> None:
+    p = sub.add_parser("aircraft", help="list aircraft; import JSBSim models as aircraft files",
+                       description="Aircraft files: the bundled ones (--aircraft NAME) and the "
+                                   "JSBSim models that can be imported as point-mass files by "
+                                   "trimming and flying JSBSim itself.")
+    s = p.add_subparsers(dest="aircraft_command", metavar="ACTION")
+    lp = s.add_parser("list", help="bundled aircraft and importable JSBSim models",
+                      description="List the bundled aircraft files and the JSBSim models of "
+                                  "the installed jsbsim wheel that import-jsbsim accepts.")
+    lp.set_defaults(func=run_list)
+    ip = s.add_parser("import-jsbsim", help="trim and fly a JSBSim model into an aircraft file",
+                      description="Trim JSBSim over Mach x altitude x load factor, run its "
+                                  "engines over Mach x altitude at idle, MIL and maximum power, "
+                                  "fly step inputs for its limits, and write the point-mass "
+                                  "aircraft file with its provenance (JSBSim version, grid, "
+                                  "residuals, every condition that did not trim).")
+    ip.add_argument("model", help="JSBSim model name (f16, f15, t38, F4N, A4, ...) or a path "
+                                  "to a JSBSim aircraft directory or XML file")
+    ip.add_argument("--out", required=True, metavar="FILE", help="aircraft YAML to write")
+    ip.add_argument("--quiet", action="store_true", help="no progress lines")
+    ip.set_defaults(func=run_import)
+    p.set_defaults(func=lambda args: (p.print_help(), 0)[1])
+
+
+def run_list(args) -> int:
+    rows = []
+    for path in sorted(BUNDLED_DIR.glob("*.yaml")):
+        ac = load_aircraft(path.stem)
+        rows.append((path.stem, ac.name, "bundled"))
+    try:
+        from agility_metrics.jsbsim_import.fdm import importable_models
+        models = importable_models()
+    except ImportError:
+        models = []
+    bundled = {r[0] for r in rows}
+    for m in models:
+        if m.lower() not in bundled:
+            rows.append((m, "JSBSim model", "importable: aircraft import-jsbsim " + m))
+    width = max(len(r[0]) for r in rows)
+    for name, title, what in rows:
+        sys.stdout.write(f"{name:<{width}}  {title:<28}  {what}\n")
+    return 0
+
+
+def run_import(args) -> int:
+    from agility_metrics.jsbsim_import.build import import_model, write_aircraft
+
+    say = None if args.quiet else (lambda msg: sys.stderr.write(msg + "\n"))
+    mapping, summary = import_model(args.model, say)
+    path = write_aircraft(mapping, args.out)
+    sys.stdout.write(f"{path}: {summary['model']} imported in {summary['seconds']:.1f} s; "
+                     f"trim grid {summary['trims_tried']} trims tried, "
+                     f"{summary['trims_accepted']} accepted, {summary['not_trimmed']} "
+                     f"conditions did not trim (listed in the file); {summary['thrust_points']} "
+                     f"engine points; {summary['machs']} Mach numbers fitted\n")
+    return 0
