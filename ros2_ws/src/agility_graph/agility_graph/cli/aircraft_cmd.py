@@ -28,6 +28,22 @@ def register(sub) -> None:
     ip.add_argument("--out", required=True, metavar="FILE", help="aircraft YAML to write")
     ip.add_argument("--quiet", action="store_true", help="no progress lines")
     ip.set_defaults(func=run_import)
+    vp = s.add_parser("validate-jsbsim",
+                      help="compare an imported aircraft with the JSBSim model it came from",
+                      description="Trim the JSBSim model an aircraft file was imported from "
+                                  "and compare its sustained and instantaneous turns, P_s at "
+                                  "1 g and at half the sustained load factor, 1-g acceleration "
+                                  "and maximum level Mach with the file's point-mass values.")
+    vp.add_argument("aircraft", help="bundled aircraft (f16, f15, t38) or an imported YAML file")
+    vp.add_argument("--mach", type=float, nargs="+", default=[0.4, 0.6, 0.8, 0.9],
+                    metavar="M", help="Mach numbers (default 0.4 0.6 0.8 0.9)")
+    vp.add_argument("--alt-ft", type=float, nargs="+", default=[10000.0, 20000.0],
+                    metavar="FT", help="altitudes [ft] (default 10000 20000)")
+    vp.add_argument("--max-mach-alt-ft", type=float, default=10000.0,
+                    help="altitude of the maximum level Mach [ft] (default 10000; "
+                         "negative: skip)")
+    vp.add_argument("--json", action="store_true", help="print the rows as JSON")
+    vp.set_defaults(func=run_validate)
     p.set_defaults(func=lambda args: (p.print_help(), 0)[1])
 
 
@@ -62,4 +78,36 @@ def run_import(args) -> int:
                      f"{summary['trims_accepted']} accepted, {summary['not_trimmed']} "
                      f"conditions did not trim (listed in the file); {summary['thrust_points']} "
                      f"engine points; {summary['machs']} Mach numbers fitted\n")
+    return 0
+
+
+def run_validate(args) -> int:
+    import math
+
+    import yaml
+    from agility_metrics.jsbsim_import.fdm import ImportFailure, Model
+    from agility_metrics.jsbsim_import.validate import markdown, validate
+    from agility_sim.errors import InputRangeError
+
+    from agility_graph.cli.common import print_json
+
+    ac = load_aircraft(args.aircraft)
+    prov = (yaml.safe_load(ac.text) or {}).get("jsbsim") if ac.text else None
+    if not isinstance(prov, dict) or "model" not in prov:
+        raise ImportFailure(f"{ac.source}: no 'jsbsim' provenance section; only imported "
+                            "aircraft can be validated against JSBSim")
+    for m in args.mach:
+        if not (math.isfinite(m) and 0.1 <= m < ac.mach_max):
+            raise InputRangeError("--mach", m, f"0.1..{ac.mach_max:g}")
+    for h in args.alt_ft:
+        if not (math.isfinite(h) and 0.0 <= h <= 50000.0):
+            raise InputRangeError("--alt-ft", h, "0..50000 ft")
+    model = Model(prov.get("model_path") if not str(prov.get("model_path", "")).startswith(
+        "jsbsim/") else prov["model"])
+    rows = validate(model, ac, tuple(args.mach), tuple(args.alt_ft),
+                    args.max_mach_alt_ft if args.max_mach_alt_ft >= 0 else None)
+    if args.json:
+        print_json(rows)
+    else:
+        sys.stdout.write(markdown(rows))
     return 0

@@ -1,26 +1,33 @@
 """Turn a JSBSim survey and flown limits into an aircraft file (a YAML mapping).
 
 Per Mach: C_L_alpha is the least-squares slope through the origin of the trimmed C_L
-against alpha; C_Lmax the largest trimmed C_L (at or below the FCS alpha limit); the
-drag is tabulated against |C_L| (``drag_polar``: the trimmed points, elevator included,
-averaged across altitudes on a C_L grid) with the least-squares parabola C_D0 + K C_L^2
-kept beside it. Below the smallest trimmed C_L the table follows that parabola's shape
-through the lowest point; above C_Lmax (never flown: the lift limit binds) the parabola of
-the upper half. A Mach with fewer than three trims is left out (the file ends there).
+against alpha; C_Lmax the largest trimmed C_L at any altitude (at or below the FCS alpha
+limit); the drag is tabulated against |C_L| (``drag_polar``: piecewise linear through the
+trimmed points, elevator included, on a C_L grid) with the least-squares parabola
+C_D0 + K C_L^2 kept beside it. Below the smallest trimmed C_L the table follows a parabola
+through the lowest point (its K the smaller of the fit's and the two lowest points'); above C_Lmax (never flown: the lift limit
+binds) the parabola of the upper half, capped at the file's bound 5. A Mach with fewer
+than three trims is left out (the file ends there).
 """
 
 from __future__ import annotations
 
 import collections
+import math
 
 import numpy as np
 
 from agility_metrics.jsbsim_import.survey import Survey
 
 LB_PER_N = 1 / 4.4482216152605
-#: The lift-coefficient axis of the tabulated polar.
-CL_AXIS = tuple(round(0.1 * i, 2) for i in range(31))
+#: Step of the lift-coefficient axis of the tabulated polar; the axis runs from 0 to
+#: CL_MARGIN past the largest C_Lmax.
+CL_STEP, CL_MARGIN = 0.05, 0.3
 MIN_POINTS = 3
+#: The drag polar is taken from the trims at or below this altitude (where the aircraft is
+#: flown most): JSBSim's drag at a lift coefficient depends on the pitch rate, which at
+#: a C_L grows with the air density; higher trims only continue it past their largest C_L.
+POLAR_MAX_ALT_FT = 20000.0
 
 
 def _r(x, nd=5):
@@ -30,21 +37,43 @@ def _r(x, nd=5):
     return round(float(x), nd)
 
 
+def _polar_points(ps) -> tuple[np.ndarray, np.ndarray]:
+    """(C_L, C_D) of one Mach, sorted: the trims at or below POLAR_MAX_ALT_FT, continued
+    above their largest C_L by the higher trims, shifted to meet them there."""
+    low = sorted((p.cl, p.cd) for p in ps if p.altitude_ft <= POLAR_MAX_ALT_FT)
+    high = sorted((p.cl, p.cd) for p in ps if p.altitude_ft > POLAR_MAX_ALT_FT)
+    if len(low) < 2:
+        pts = sorted(low + high)
+    else:
+        top = low[-1][0]
+        hx = np.array([c for c, _ in high])
+        hy = np.array([d for _, d in high])
+        above = hx > top
+        if above.any() and (~above).any() and hx.size >= 2:
+            shift = low[-1][1] - np.interp(top, hx, hy)
+            pts = low + [(c, d + shift) for c, d in zip(hx[above], hy[above], strict=True)]
+        else:
+            pts = low + [(c, d) for c, d in zip(hx[above], hy[above], strict=True)]
+    arr = np.array(pts)
+    return arr[:, 0], arr[:, 1]
+
+
 def fit_aero(survey: Survey) -> dict:
     """Per-Mach aerodynamic tables and the fit's residuals."""
     by = collections.defaultdict(list)
     for p in survey.points:
         by[p.mach].append(p)
+    top = max(p.cl for p in survey.points) + CL_MARGIN
+    cl_axis = np.round(CL_STEP * np.arange(int(math.ceil(top / CL_STEP)) + 1), 3)
     machs, cla, clmax, cd0, k, polar, resid = [], [], [], [], [], [], {}
     for m in sorted(by):
         ps = by[m]
         if len(ps) < MIN_POINTS:
             continue
-        cl = np.array([p.cl for p in ps])
-        cd = np.array([p.cd for p in ps])
-        a = np.radians([p.alpha_deg for p in ps])
-        order = np.argsort(cl)
-        cl, cd, a = cl[order], cd[order], a[order]
+        a_all = np.radians([p.alpha_deg for p in ps])
+        cl_all = np.array([p.cl for p in ps])
+        cl, cd = _polar_points(ps)
+        top_cl = float(cl_all.max())
         A = np.c_[np.ones_like(cl), cl**2]
         (c0, kk), *_ = np.linalg.lstsq(A, cd, rcond=None)
         kk = max(kk, 1e-4)
@@ -55,18 +84,21 @@ def fit_aero(survey: Survey) -> dict:
         else:
             ku = kk
         ku = max(ku, kk)
-        grid = np.asarray(CL_AXIS)
+        grid = cl_axis
         # the data on the grid: piecewise linear through the altitude-averaged points
         ucl, inv = np.unique(np.round(cl, 3), return_inverse=True)
         ucd = np.bincount(inv, cd) / np.bincount(inv)
         col = np.interp(grid, ucl, ucd)
         below, above = grid < ucl[0], grid > ucl[-1]
-        col[below] = ucd[0] - kk * (ucl[0] ** 2 - grid[below] ** 2)
+        k_low = kk
+        if ucl.size >= 2:
+            k_low = min(max((ucd[1] - ucd[0]) / (ucl[1] ** 2 - ucl[0] ** 2), 0.0), kk)
+        col[below] = ucd[0] - k_low * (ucl[0] ** 2 - grid[below] ** 2)
         col[above] = ucd[-1] + ku * (grid[above] ** 2 - ucl[-1] ** 2)
-        col = np.maximum(col, 1e-4)
+        col = np.clip(col, 1e-4, 5.0)
         machs.append(m)
-        cla.append(float(max((cl @ a) / (a @ a), 1e-2)))
-        clmax.append(float(cl[-1]))
+        cla.append(float(max((cl_all @ a_all) / (a_all @ a_all), 1e-2)))
+        clmax.append(top_cl)
         cd0.append(float(c0))
         k.append(float(kk))
         polar.append(col)
@@ -76,7 +108,8 @@ def fit_aero(survey: Survey) -> dict:
                     "parabola_max_rel_error": _r(np.max(np.abs(par / cd - 1)), 4),
                     "table_max_rel_error": _r(np.max(np.abs(tab / cd - 1)), 4)}
     return {"mach": machs, "lift_curve_slope": cla, "cl_max": clmax, "cd0": cd0,
-            "induced_drag_factor": k, "polar": np.array(polar).T, "residuals": resid}
+            "induced_drag_factor": k, "polar": np.array(polar).T, "residuals": resid,
+            "cl_axis": cl_axis}
 
 
 def aircraft_mapping(survey: Survey, limits: dict, meta: dict) -> dict:
@@ -120,7 +153,7 @@ def aircraft_mapping(survey: Survey, limits: dict, meta: dict) -> dict:
             "induced_drag_factor": {"units": "-", "values": _r(aero["induced_drag_factor"], 5)},
             "speedbrake_cd": {"units": "-",
                               "values": _r([limits["speedbrake_cd"]] * len(mach_aero), 4)},
-            "drag_polar": {"units": "-", "lift_coefficient": list(CL_AXIS),
+            "drag_polar": {"units": "-", "lift_coefficient": _r(aero["cl_axis"], 3),
                            "mach": _r(mach_aero, 3), "values": _r(aero["polar"], 5)},
         },
         "propulsion": {

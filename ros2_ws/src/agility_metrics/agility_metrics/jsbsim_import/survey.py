@@ -17,9 +17,8 @@ from agility_metrics.jsbsim_import.fdm import Model, TrimPoint
 
 #: Default grids. Mach and altitude of the aerodynamic trims (the fit is against Mach only;
 #: several altitudes spread the lift coefficients), lift/weight steps, and the thrust grid.
-AERO_MACH = (0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 0.95, 1.0, 1.05, 1.1, 1.2, 1.4, 1.6, 1.8,
-             2.0)
-AERO_ALT_FT = (10000.0, 30000.0)
+AERO_MACH = (0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 0.95, 1.0, 1.1, 1.2, 1.4, 1.6, 1.8)
+AERO_ALT_FT = (10000.0, 20000.0, 35000.0)
 LIFT_FACTORS = (1.0, 1.5, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0, 8.0, 9.0)
 THRUST_ALT_FT = (0.0, 5000.0, 10000.0, 15000.0, 20000.0, 25000.0, 30000.0, 35000.0, 40000.0,
                  45000.0, 50000.0)

@@ -8,93 +8,98 @@ configuration:
   load_factor_max: 7.966
   load_factor_min: -3.0
   mach_max: 1.4
-  alpha_max: {value: 18.68, units: deg}
+  alpha_max: {value: 18.06, units: deg}
 aerodynamics:
-  mach: [0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 0.95, 1.0, 1.05, 1.1, 1.2, 1.4]
+  mach: [0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 0.95, 1.0, 1.1, 1.2, 1.4]
   lift_curve_slope:
     units: per_rad
-    values: [4.1931, 4.2127, 4.2745, 4.4925, 4.5069, 4.9289, 5.1716, 5.4715, 5.4858, 5.4205, 5.6352, 6.5155]
+    values: [4.0732, 4.1158, 4.2195, 4.3233, 4.3684, 4.5495, 4.746, 4.9599, 5.2249, 5.2542, 5.4407, 5.7376]
   cl_max:
     units: '-'
-    values: [1.2654, 1.2481, 1.3001, 0.9552, 0.9751, 0.7704, 0.6915, 0.6241, 0.566, 0.5158, 0.4334, 0.3184]
+    values: [1.1248, 1.2654, 1.2112, 1.1215, 1.2045, 0.9222, 0.9715, 0.8719, 0.7869, 0.6504, 0.5465, 0.4015]
   cd0:
     units: '-'
-    values: [0.03624, 0.04023, 0.03965, 0.04718, 0.04678, 0.0564, 0.06104, 0.06445, 0.06889, 0.07364,
-      0.07232, 0.06831]
+    values: [0.04211, 0.03522, 0.04277, 0.04693, 0.04419, 0.04791, 0.05628, 0.06044, 0.06438, 0.07232,
+      0.07161, 0.06947]
   induced_drag_factor:
     units: '-'
-    values: [0.17183, 0.16654, 0.1722, 0.14649, 0.14551, 0.15389, 0.1697, 0.19718, 0.18283, 0.17167, 0.16498,
-      0.20475]
+    values: [0.15863, 0.17563, 0.15971, 0.14893, 0.15981, 0.13965, 0.15354, 0.17021, 0.18773, 0.18582,
+      0.17245, 0.17543]
   speedbrake_cd:
     units: '-'
     values: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
   drag_polar:
     units: '-'
-    lift_coefficient: [0.0, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 1.0, 1.1, 1.2, 1.3, 1.4, 1.5,
-      1.6, 1.7, 1.8, 1.9, 2.0, 2.1, 2.2, 2.3, 2.4, 2.5, 2.6, 2.7, 2.8, 2.9, 3.0]
-    mach: [0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 0.95, 1.0, 1.05, 1.1, 1.2, 1.4]
+    lift_coefficient: [0.0, 0.05, 0.1, 0.15, 0.2, 0.25, 0.3, 0.35, 0.4, 0.45, 0.5, 0.55, 0.6, 0.65, 0.7,
+      0.75, 0.8, 0.85, 0.9, 0.95, 1.0, 1.05, 1.1, 1.15, 1.2, 1.25, 1.3, 1.35, 1.4, 1.45, 1.5, 1.55, 1.6]
+    mach: [0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 0.95, 1.0, 1.1, 1.2, 1.4]
     values:
-    - [0.03957, 0.04789, 0.04868, 0.04879, 0.04803, 0.05649, 0.06053, 0.06429, 0.06866, 0.0732, 0.07288,
-      0.06831]
-    - [0.04129, 0.04956, 0.0504, 0.05026, 0.04949, 0.05778, 0.06129, 0.06468, 0.06912, 0.07434, 0.07191,
-      0.07002]
-    - [0.04644, 0.05456, 0.0555, 0.05522, 0.055, 0.06386, 0.06872, 0.07346, 0.07744, 0.08142, 0.07999,
-      0.07752]
-    - [0.05504, 0.06184, 0.06174, 0.06136, 0.06095, 0.07142, 0.07727, 0.08367, 0.08741, 0.09097, 0.08921,
-      0.08681]
-    - [0.06706, 0.06818, 0.06847, 0.06765, 0.06701, 0.07924, 0.08787, 0.09415, 0.09751, 0.10144, 0.09887,
-      0.10057]
-    - [0.08422, 0.08347, 0.08293, 0.08229, 0.08137, 0.09196, 0.10287, 0.11068, 0.11468, 0.11637, 0.11242,
-      0.11899]
-    - [0.10189, 0.10263, 0.10117, 0.10022, 0.09815, 0.11414, 0.12297, 0.13709, 0.13481, 0.13486, 0.13056,
-      0.14152]
-    - [0.1222, 0.12188, 0.12, 0.11797, 0.11773, 0.13434, 0.14452, 0.1645, 0.15858, 0.15717, 0.15201, 0.16813]
-    - [0.1438, 0.14099, 0.14255, 0.13947, 0.14199, 0.15607, 0.17044, 0.19591, 0.186, 0.18292, 0.17676,
-      0.19884]
-    - [0.17094, 0.16995, 0.16845, 0.16723, 0.16801, 0.18345, 0.19982, 0.23151, 0.21709, 0.21211, 0.2048,
-      0.23365]
-    - [0.20867, 0.19632, 0.20543, 0.19699, 0.19501, 0.21405, 0.23265, 0.27129, 0.25183, 0.24473, 0.23615,
-      0.27255]
-    - [0.24882, 0.22797, 0.25164, 0.22867, 0.22685, 0.24788, 0.26895, 0.31527, 0.29022, 0.28078, 0.27079,
-      0.31555]
-    - [0.28898, 0.28895, 0.29785, 0.26336, 0.26172, 0.28492, 0.30869, 0.36343, 0.33227, 0.32026, 0.30874,
-      0.36264]
-    - [0.33078, 0.34347, 0.34406, 0.30107, 0.29963, 0.32519, 0.3519, 0.41578, 0.37798, 0.36318, 0.34998,
-      0.41383]
-    - [0.378, 0.39492, 0.39634, 0.3418, 0.34056, 0.36867, 0.39856, 0.47232, 0.42735, 0.40953, 0.39453,
-      0.46911]
-    - [0.42871, 0.45018, 0.45248, 0.38554, 0.38453, 0.41538, 0.44867, 0.53305, 0.48037, 0.45931, 0.44237,
-      0.52849]
-    - [0.48293, 0.50925, 0.51251, 0.4323, 0.43153, 0.46531, 0.50225, 0.59797, 0.53705, 0.51253, 0.49351,
-      0.59196]
-    - [0.54064, 0.57214, 0.5764, 0.48208, 0.48156, 0.51846, 0.55928, 0.66707, 0.59738, 0.56918, 0.54795,
-      0.65952]
-    - [0.60185, 0.63883, 0.64417, 0.53488, 0.53462, 0.57483, 0.61976, 0.74036, 0.66137, 0.62927, 0.60569,
-      0.73118]
-    - [0.66655, 0.70934, 0.71581, 0.59069, 0.59072, 0.63442, 0.6837, 0.81784, 0.72902, 0.69279, 0.66674,
-      0.80694]
-    - [0.73476, 0.78365, 0.79132, 0.64952, 0.64985, 0.69724, 0.7511, 0.89951, 0.80033, 0.75974, 0.73108,
-      0.88679]
-    - [0.80646, 0.86178, 0.8707, 0.71137, 0.71201, 0.76327, 0.82195, 0.98537, 0.87529, 0.83012, 0.79872,
-      0.97074]
-    - [0.88166, 0.94372, 0.95396, 0.77623, 0.7772, 0.83253, 0.89627, 1.07541, 0.95391, 0.90394, 0.86966,
-      1.05878]
-    - [0.96036, 1.02947, 1.04109, 0.84411, 0.84543, 0.90501, 0.97403, 1.16964, 1.03618, 0.98119, 0.9439,
-      1.15091]
-    - [1.04255, 1.11903, 1.13209, 0.91501, 0.91668, 0.98071, 1.05526, 1.26806, 1.12211, 1.06188, 1.02143,
-      1.24715]
-    - [1.12824, 1.2124, 1.22696, 0.98892, 0.99097, 1.05963, 1.13994, 1.37067, 1.2117, 1.146, 1.10227,
-      1.34747]
-    - [1.21743, 1.30958, 1.32571, 1.06585, 1.06829, 1.14177, 1.22807, 1.47747, 1.30495, 1.23355, 1.18641,
-      1.45189]
-    - [1.31012, 1.41058, 1.42832, 1.1458, 1.14865, 1.22713, 1.31966, 1.58845, 1.40185, 1.32454, 1.27385,
-      1.56041]
-    - [1.40631, 1.51538, 1.53481, 1.22876, 1.23203, 1.31572, 1.41471, 1.70363, 1.50241, 1.41895, 1.36458,
-      1.67302]
-    - [1.50599, 1.624, 1.64518, 1.31474, 1.31845, 1.40752, 1.51322, 1.82299, 1.60662, 1.51681, 1.45862,
-      1.78972]
-    - [1.60917, 1.73642, 1.75941, 1.40374, 1.4079, 1.50255, 1.61518, 1.94654, 1.7145, 1.61809, 1.55596,
-      1.91052]
+    - [0.04271, 0.03892, 0.04838, 0.04948, 0.04854, 0.0481, 0.05649, 0.06053, 0.06433, 0.07315, 0.07286,
+      0.07011]
+    - [0.0431, 0.03936, 0.04878, 0.04986, 0.04894, 0.04845, 0.05688, 0.06095, 0.0648, 0.07362, 0.0731,
+      0.07054]
+    - [0.04429, 0.04068, 0.04997, 0.05097, 0.05014, 0.0495, 0.05781, 0.06134, 0.06464, 0.07347, 0.07147,
+      0.0691]
+    - [0.04628, 0.04287, 0.05197, 0.05284, 0.05233, 0.05226, 0.0599, 0.06427, 0.06893, 0.07658, 0.07517,
+      0.07317]
+    - [0.04905, 0.04595, 0.05477, 0.05552, 0.05537, 0.055, 0.06377, 0.06869, 0.07356, 0.08111, 0.07963,
+      0.07757]
+    - [0.05262, 0.0499, 0.05836, 0.05866, 0.05826, 0.05799, 0.06732, 0.07294, 0.0783, 0.08566, 0.0842,
+      0.08224]
+    - [0.05698, 0.05473, 0.06182, 0.06174, 0.06134, 0.06096, 0.07121, 0.07726, 0.08351, 0.09043, 0.08886,
+      0.08691]
+    - [0.06214, 0.06044, 0.06498, 0.06495, 0.06446, 0.06397, 0.07517, 0.08192, 0.08814, 0.09563, 0.0936,
+      0.09176]
+    - [0.06809, 0.06702, 0.06816, 0.06815, 0.06757, 0.06706, 0.07915, 0.08652, 0.09381, 0.10175, 0.09833,
+      0.09661]
+    - [0.07483, 0.07557, 0.07559, 0.07461, 0.07428, 0.07277, 0.08558, 0.0917, 0.10077, 0.10786, 0.10635,
+      0.10402]
+    - [0.08237, 0.08466, 0.08347, 0.08343, 0.08213, 0.08064, 0.09196, 0.10135, 0.10785, 0.11549, 0.11518,
+      0.11236]
+    - [0.09069, 0.09375, 0.09178, 0.09225, 0.08997, 0.08934, 0.1024, 0.111, 0.11789, 0.12791, 0.12407,
+      0.12157]
+    - [0.09982, 0.10284, 0.10179, 0.1004, 0.09996, 0.09892, 0.11285, 0.12106, 0.1291, 0.14033, 0.13398,
+      0.13166]
+    - [0.10973, 0.11139, 0.11211, 0.10976, 0.109, 0.1076, 0.12301, 0.1312, 0.14362, 0.15275, 0.14476,
+      0.14262]
+    - [0.12044, 0.1222, 0.12247, 0.11911, 0.11815, 0.11782, 0.13292, 0.14452, 0.15814, 0.16569, 0.1564,
+      0.15446]
+    - [0.1329, 0.133, 0.13283, 0.12847, 0.12967, 0.12803, 0.14408, 0.15812, 0.17266, 0.17958, 0.1689,
+      0.16718]
+    - [0.14653, 0.1438, 0.1432, 0.14183, 0.1412, 0.13856, 0.15697, 0.17171, 0.1875, 0.19443, 0.18227,
+      0.18078]
+    - [0.16015, 0.15506, 0.1537, 0.15499, 0.15395, 0.15019, 0.16986, 0.18531, 0.20385, 0.21024, 0.1965,
+      0.19525]
+    - [0.17378, 0.16962, 0.16719, 0.16725, 0.17248, 0.16181, 0.18275, 0.20011, 0.22119, 0.22701, 0.21159,
+      0.2106]
+    - [0.1874, 0.18478, 0.18068, 0.18055, 0.19101, 0.17448, 0.19563, 0.21657, 0.23952, 0.24474, 0.22754,
+      0.22683]
+    - [0.20102, 0.20688, 0.19418, 0.19679, 0.20954, 0.18852, 0.20993, 0.23391, 0.25884, 0.26342, 0.24435,
+      0.24393]
+    - [0.21465, 0.22899, 0.20767, 0.21304, 0.22806, 0.20328, 0.22593, 0.25214, 0.27915, 0.28306, 0.26203,
+      0.26191]
+    - [0.2345, 0.25109, 0.22709, 0.22928, 0.24659, 0.21876, 0.24272, 0.27126, 0.30045, 0.30366, 0.28057,
+      0.28077]
+    - [0.25405, 0.27319, 0.2554, 0.24604, 0.26512, 0.23496, 0.26028, 0.29127, 0.32274, 0.32522, 0.29997,
+      0.30051]
+    - [0.27269, 0.2953, 0.2837, 0.26378, 0.28365, 0.25188, 0.27863, 0.31217, 0.34603, 0.34774, 0.32023,
+      0.32112]
+    - [0.29212, 0.3174, 0.30579, 0.28227, 0.3046, 0.26952, 0.29776, 0.33396, 0.3703, 0.37121, 0.34136,
+      0.34261]
+    - [0.31235, 0.3313, 0.32686, 0.30153, 0.32659, 0.28788, 0.31767, 0.35664, 0.39557, 0.39565, 0.36334,
+      0.36498]
+    - [0.33336, 0.35524, 0.34875, 0.32153, 0.34944, 0.30696, 0.33835, 0.38021, 0.42183, 0.42104, 0.38619,
+      0.38822]
+    - [0.35518, 0.38008, 0.37147, 0.34229, 0.37315, 0.32676, 0.35982, 0.40466, 0.44907, 0.44739, 0.40991,
+      0.41234]
+    - [0.37778, 0.40582, 0.39502, 0.36381, 0.39772, 0.34728, 0.38207, 0.43001, 0.47731, 0.47469, 0.43448,
+      0.43734]
+    - [0.40118, 0.43247, 0.41939, 0.38608, 0.42316, 0.36852, 0.40511, 0.45625, 0.50654, 0.50296, 0.45992,
+      0.46322]
+    - [0.42537, 0.46002, 0.44459, 0.40911, 0.44946, 0.39048, 0.42892, 0.48337, 0.53676, 0.53218, 0.48622,
+      0.48997]
+    - [0.45036, 0.48847, 0.47061, 0.43289, 0.47662, 0.41316, 0.45351, 0.51138, 0.56797, 0.56237, 0.51338,
+      0.5176]
 propulsion:
   altitude:
     units: ft
@@ -189,80 +194,80 @@ jsbsim:
   model: f16
   model_path: jsbsim/aircraft/f16
   tool: agility aircraft import-jsbsim
-  import_seconds: 81.7
+  import_seconds: 179.8
   fcs_pitch_law_bypassed_for_trims: true
   grid:
-    trim_mach: [0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 0.95, 1.0, 1.05, 1.1, 1.2, 1.4, 1.6, 1.8, 2.0]
-    trim_altitude_ft: [10000.0, 30000.0]
+    trim_mach: [0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 0.95, 1.0, 1.1, 1.2, 1.4, 1.6, 1.8]
+    trim_altitude_ft: [10000.0, 20000.0, 35000.0]
     trim_lift_factors: [1.0, 1.5, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0, 8.0, 9.0]
-    trims_tried: 190
-    trims_accepted: 111
+    trims_tried: 258
+    trims_accepted: 151
     thrust_points: 429
   mil_throttle_cmd: 0.5
   max_throttle_cmd: 1.0
   idle_thrust_negative_points_set_to_zero: 66
-  trim_residual_max: {udot_ft_s2: 0.000793, qdot_rad_s2: 1.47e-06}
+  trim_residual_max: {udot_ft_s2: 0.000793, qdot_rad_s2: 5.0e-06}
   fit_residuals:
+    '0.3':
+      points: 3
+      cl_range: [0.7252, 1.1248]
+      parabola_max_rel_error: 0.0127
+      table_max_rel_error: 0.005
     '0.4':
-      points: 5
-      cl_range: [0.4143, 1.2654]
-      parabola_max_rel_error: 0.0476
-      table_max_rel_error: 0.0152
-    '0.5':
       points: 8
-      cl_range: [0.2663, 1.2481]
-      parabola_max_rel_error: 0.1279
-      table_max_rel_error: 0.0269
-    '0.6':
-      points: 10
-      cl_range: [0.1855, 1.3001]
-      parabola_max_rel_error: 0.1657
-      table_max_rel_error: 0.0337
-    '0.7':
-      points: 11
-      cl_range: [0.1368, 0.9552]
-      parabola_max_rel_error: 0.0543
-      table_max_rel_error: 0.0163
-    '0.8':
-      points: 12
-      cl_range: [0.105, 0.9751]
-      parabola_max_rel_error: 0.0623
-      table_max_rel_error: 0.0253
-    '0.9':
-      points: 12
-      cl_range: [0.0833, 0.7704]
-      parabola_max_rel_error: 0.0329
-      table_max_rel_error: 0.0204
-    '0.95':
-      points: 11
-      cl_range: [0.0749, 0.6915]
-      parabola_max_rel_error: 0.0324
-      table_max_rel_error: 0.0163
-    '1.0':
-      points: 11
-      cl_range: [0.0678, 0.6241]
+      cl_range: [0.4143, 1.2654]
       parabola_max_rel_error: 0.053
-      table_max_rel_error: 0.031
-    '1.05':
-      points: 10
-      cl_range: [0.0617, 0.566]
-      parabola_max_rel_error: 0.0252
-      table_max_rel_error: 0.0169
+      table_max_rel_error: 0.021
+    '0.5':
+      points: 11
+      cl_range: [0.2663, 1.2112]
+      parabola_max_rel_error: 0.0936
+      table_max_rel_error: 0.0166
+    '0.6':
+      points: 14
+      cl_range: [0.1855, 1.1215]
+      parabola_max_rel_error: 0.0544
+      table_max_rel_error: 0.0189
+    '0.7':
+      points: 16
+      cl_range: [0.1368, 1.2045]
+      parabola_max_rel_error: 0.0855
+      table_max_rel_error: 0.0198
+    '0.8':
+      points: 17
+      cl_range: [0.105, 0.9222]
+      parabola_max_rel_error: 0.0635
+      table_max_rel_error: 0.0166
+    '0.9':
+      points: 18
+      cl_range: [0.0833, 0.9715]
+      parabola_max_rel_error: 0.0307
+      table_max_rel_error: 0.0136
+    '0.95':
+      points: 17
+      cl_range: [0.0749, 0.8719]
+      parabola_max_rel_error: 0.0371
+      table_max_rel_error: 0.0141
+    '1.0':
+      points: 17
+      cl_range: [0.0678, 0.7869]
+      parabola_max_rel_error: 0.0335
+      table_max_rel_error: 0.007
     '1.1':
-      points: 6
-      cl_range: [0.0558, 0.5158]
-      parabola_max_rel_error: 0.0229
-      table_max_rel_error: 0.0211
+      points: 11
+      cl_range: [0.0558, 0.6504]
+      parabola_max_rel_error: 0.0358
+      table_max_rel_error: 0.0099
     '1.2':
-      points: 6
-      cl_range: [0.0469, 0.4334]
-      parabola_max_rel_error: 0.0352
-      table_max_rel_error: 0.0126
+      points: 11
+      cl_range: [0.0469, 0.5465]
+      parabola_max_rel_error: 0.0303
+      table_max_rel_error: 0.0069
     '1.4':
-      points: 5
-      cl_range: [0.0796, 0.3184]
-      parabola_max_rel_error: 0.013
-      table_max_rel_error: 0.0152
+      points: 6
+      cl_range: [0.0515, 0.4015]
+      parabola_max_rel_error: 0.0307
+      table_max_rel_error: 0.0013
   limits:
     pitch_step:
       mach: 0.9
@@ -282,63 +287,83 @@ jsbsim:
   not_trimmed:
   - {mach: 0.2, altitude_ft: 10000.0, lift_factor: 1.0, reason: did not trim (also tried descending at
       -20.0 deg)}
-  - {mach: 0.2, altitude_ft: 30000.0, lift_factor: 1.0, reason: did not trim (also tried descending at
+  - {mach: 0.2, altitude_ft: 20000.0, lift_factor: 1.0, reason: did not trim (also tried descending at
+      -20.0 deg)}
+  - {mach: 0.2, altitude_ft: 35000.0, lift_factor: 1.0, reason: did not trim (also tried descending at
       -20.0 deg)}
   - {mach: 0.3, altitude_ft: 10000.0, lift_factor: 2.0, reason: did not trim}
-  - {mach: 0.3, altitude_ft: 30000.0, lift_factor: 1.0, reason: did not trim (also tried descending at
+  - {mach: 0.3, altitude_ft: 20000.0, lift_factor: 1.5, reason: did not trim}
+  - {mach: 0.3, altitude_ft: 35000.0, lift_factor: 1.0, reason: did not trim (also tried descending at
       -20.0 deg)}
   - {mach: 0.4, altitude_ft: 10000.0, lift_factor: 4.0, reason: did not trim (also tried descending at
       -47.3 deg)}
-  - {mach: 0.4, altitude_ft: 30000.0, lift_factor: 1.5, reason: did not trim}
+  - {mach: 0.4, altitude_ft: 20000.0, lift_factor: 3.0, reason: did not trim (also tried descending at
+      -43.4 deg)}
+  - {mach: 0.4, altitude_ft: 35000.0, lift_factor: 1.5, reason: did not trim}
   - {mach: 0.5, altitude_ft: 10000.0, lift_factor: 5.0, reason: did not trim (also tried descending at
       -37.3 deg)}
-  - {mach: 0.5, altitude_ft: 30000.0, lift_factor: 3.0, reason: did not trim (also tried descending at
-      -49.6 deg)}
+  - {mach: 0.5, altitude_ft: 20000.0, lift_factor: 4.0, reason: did not trim (also tried descending at
+      -50.6 deg)}
+  - {mach: 0.5, altitude_ft: 35000.0, lift_factor: 2.0, reason: did not trim (also tried descending at
+      -16.0 deg)}
   - {mach: 0.6, altitude_ft: 10000.0, lift_factor: 6.0, reason: did not trim (also tried descending at
       -46.2 deg)}
-  - {mach: 0.6, altitude_ft: 30000.0, lift_factor: 4.0, reason: did not trim (also tried descending at
-      -71.8 deg)}
+  - {mach: 0.6, altitude_ft: 20000.0, lift_factor: 5.0, reason: did not trim (also tried descending at
+      -51.8 deg)}
+  - {mach: 0.6, altitude_ft: 35000.0, lift_factor: 3.0, reason: did not trim (also tried descending at
+      -31.0 deg)}
   - {mach: 0.7, altitude_ft: 10000.0, lift_factor: 7.0, reason: did not trim (also tried descending at
       -51.8 deg)}
-  - {mach: 0.7, altitude_ft: 30000.0, lift_factor: 4.0, reason: did not trim (also tried descending at
-      -31.8 deg)}
+  - {mach: 0.7, altitude_ft: 20000.0, lift_factor: 5.0, reason: did not trim (also tried descending at
+      -33.4 deg)}
+  - {mach: 0.7, altitude_ft: 35000.0, lift_factor: 4.0, reason: did not trim (also tried descending at
+      -65.1 deg)}
   - {mach: 0.8, altitude_ft: 10000.0, lift_factor: 7.0, reason: did not trim (also tried descending at
       -43.8 deg)}
-  - {mach: 0.8, altitude_ft: 30000.0, lift_factor: 5.0, reason: did not trim (also tried descending at
-      -45.3 deg)}
+  - {mach: 0.8, altitude_ft: 20000.0, lift_factor: 6.0, reason: did not trim (also tried descending at
+      -42.9 deg)}
+  - {mach: 0.8, altitude_ft: 35000.0, lift_factor: 4.0, reason: did not trim (also tried descending at
+      -32.8 deg)}
   - {mach: 0.9, altitude_ft: 10000.0, lift_factor: 7.0, reason: did not trim (also tried descending at
       -47.0 deg)}
-  - {mach: 0.9, altitude_ft: 30000.0, lift_factor: 5.0, reason: did not trim (also tried descending at
-      -40.0 deg)}
+  - {mach: 0.9, altitude_ft: 20000.0, lift_factor: 6.0, reason: did not trim (also tried descending at
+      -47.5 deg)}
+  - {mach: 0.9, altitude_ft: 35000.0, lift_factor: 5.0, reason: did not trim (also tried descending at
+      -55.3 deg)}
   - {mach: 0.95, altitude_ft: 10000.0, lift_factor: 6.0, reason: did not trim (also tried descending at
       -43.3 deg)}
-  - {mach: 0.95, altitude_ft: 30000.0, lift_factor: 5.0, reason: did not trim (also tried descending at
-      -45.3 deg)}
+  - {mach: 0.95, altitude_ft: 20000.0, lift_factor: 6.0, reason: did not trim (also tried descending at
+      -51.6 deg)}
+  - {mach: 0.95, altitude_ft: 35000.0, lift_factor: 5.0, reason: did not trim (also tried descending at
+      -63.5 deg)}
   - {mach: 1.0, altitude_ft: 10000.0, lift_factor: 6.0, reason: did not trim (also tried descending at
       -57.2 deg)}
-  - {mach: 1.0, altitude_ft: 30000.0, lift_factor: 5.0, reason: did not trim (also tried descending at
-      -61.3 deg)}
-  - {mach: 1.05, altitude_ft: 10000.0, lift_factor: 5.0, reason: did not trim (also tried descending at
-      -60.5 deg)}
-  - {mach: 1.05, altitude_ft: 30000.0, lift_factor: 5.0, reason: did not trim (also tried descending at
-      -49.8 deg)}
+  - {mach: 1.0, altitude_ft: 20000.0, lift_factor: 6.0, reason: did not trim (also tried descending at
+      -50.9 deg)}
+  - {mach: 1.0, altitude_ft: 35000.0, lift_factor: 5.0, reason: did not trim (also tried descending at
+      -71.8 deg)}
   - {mach: 1.1, altitude_ft: 10000.0, lift_factor: 1.5, reason: did not trim}
-  - {mach: 1.1, altitude_ft: 30000.0, lift_factor: 5.0, reason: did not trim (also tried descending at
-      -46.0 deg)}
+  - {mach: 1.1, altitude_ft: 20000.0, lift_factor: 5.0, reason: did not trim (also tried descending at
+      -49.3 deg)}
+  - {mach: 1.1, altitude_ft: 35000.0, lift_factor: 5.0, reason: did not trim (also tried descending at
+      -65.5 deg)}
   - {mach: 1.2, altitude_ft: 10000.0, lift_factor: 1.5, reason: did not trim}
-  - {mach: 1.2, altitude_ft: 30000.0, lift_factor: 5.0, reason: did not trim (also tried descending at
-      -41.5 deg)}
+  - {mach: 1.2, altitude_ft: 20000.0, lift_factor: 5.0, reason: did not trim (also tried descending at
+      -58.7 deg)}
+  - {mach: 1.2, altitude_ft: 35000.0, lift_factor: 5.0, reason: did not trim (also tried descending at
+      -50.4 deg)}
   - {mach: 1.4, altitude_ft: 10000.0, lift_factor: 1.0, reason: did not trim (also tried descending at
       -20.0 deg)}
-  - {mach: 1.4, altitude_ft: 30000.0, lift_factor: 5.0, reason: did not trim (also tried descending at
-      -52.9 deg)}
+  - {mach: 1.4, altitude_ft: 20000.0, lift_factor: 1.5, reason: did not trim}
+  - {mach: 1.4, altitude_ft: 35000.0, lift_factor: 5.0, reason: did not trim (also tried descending at
+      -44.4 deg)}
   - {mach: 1.6, altitude_ft: 10000.0, lift_factor: 1.0, reason: did not trim (also tried descending at
       -20.0 deg)}
-  - {mach: 1.6, altitude_ft: 30000.0, lift_factor: 1.5, reason: did not trim}
+  - {mach: 1.6, altitude_ft: 20000.0, lift_factor: 1.0, reason: did not trim (also tried descending at
+      -20.0 deg)}
+  - {mach: 1.6, altitude_ft: 35000.0, lift_factor: 1.5, reason: did not trim}
   - {mach: 1.8, altitude_ft: 10000.0, lift_factor: 1.0, reason: did not trim (also tried descending at
       -20.0 deg)}
-  - {mach: 1.8, altitude_ft: 30000.0, lift_factor: 1.5, reason: did not trim}
-  - {mach: 2.0, altitude_ft: 10000.0, lift_factor: 1.0, reason: did not trim (also tried descending at
+  - {mach: 1.8, altitude_ft: 20000.0, lift_factor: 1.0, reason: did not trim (also tried descending at
       -20.0 deg)}
-  - {mach: 2.0, altitude_ft: 30000.0, lift_factor: 1.0, reason: did not trim (also tried descending at
-      -20.0 deg)}
+  - {mach: 1.8, altitude_ft: 35000.0, lift_factor: 1.5, reason: did not trim}
