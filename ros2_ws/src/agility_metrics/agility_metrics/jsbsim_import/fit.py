@@ -4,10 +4,11 @@ Per Mach: C_L_alpha is the least-squares slope through the origin of the trimmed
 against alpha; C_Lmax the largest trimmed C_L at any altitude (at or below the FCS alpha
 limit); the drag is tabulated against |C_L| (``drag_polar``: piecewise linear through the
 trimmed points, elevator included, on a C_L grid) with the least-squares parabola
-C_D0 + K C_L^2 kept beside it. Below the smallest trimmed C_L the table follows a parabola
-through the lowest point (its K the smaller of the fit's and the two lowest points'); above C_Lmax (never flown: the lift limit
-binds) the parabola of the upper half, capped at the file's bound 5. A Mach with fewer
-than three trims is left out (the file ends there).
+C_D0 + K C_L^2 kept beside it. Below the smallest trimmed C_L the table follows a
+parabola through the lowest point (its K the smaller of the fit's and the two lowest
+points'); above C_Lmax (never flown: the lift limit binds) the parabola of the upper half,
+capped at the file's bound 5. A Mach with fewer than three trims is left out (the file
+ends there).
 """
 
 from __future__ import annotations
