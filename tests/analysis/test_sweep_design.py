@@ -226,3 +226,27 @@ def test_sobol_estimators_on_the_ishigami_function():
     v13 = b_ ** 2 * math.pi ** 8 * (1 / 18 - 1 / 50)
     np.testing.assert_allclose(s1, [v1 / v, v2 / v, 0.0], atol=0.02)
     np.testing.assert_allclose(st, [(v1 + v13) / v, v2 / v, v13 / v], atol=0.02)
+
+
+def test_point_metrics_take_every_scale_factor():
+    """Point metrics of designs with C_Lmax, roll-rate and spool-time scales: the AA's
+    transition time is max(P_s change time x scale, speed-brake time), the TA falls with
+    the roll rate, the turn rate with C_Lmax (where lift-limited)."""
+    from agility_metrics.sweep.spec import SCALE_FACTORS
+    from agility_metrics.sweep.tasks import point_columns
+
+    s = parse_spec(_spec(point_metrics="all"), "p")
+    ac = load_aircraft("f99a")
+    f = {k: np.ones(3) for k in SCALE_FACTORS}
+    f["spool_time_scale"] = np.array([1.0, 0.5, 2.0])
+    f["roll_rate_scale"] = np.array([1.0, 1.0, 0.5])
+    f["cl_max_scale"] = np.array([1.0, 0.8, 1.0])
+    cols = {"design_id": np.arange(3)}
+    point_columns(s, ac, f, cols)
+    assert cols["point.error"] == [""] * 3
+    tt = cols["point.axial_agility_transition_time_s"]
+    want = np.maximum(ac.ps_transition_time_s * f["spool_time_scale"], ac.speedbrake_time_s)
+    np.testing.assert_array_equal(tt, want)
+    assert cols["point.torsional_agility_rate_limit_rad_s2"][2] < \
+        cols["point.torsional_agility_rate_limit_rad_s2"][0]
+    assert cols["point.mcatee_turn_rate_rad_s"][1] < cols["point.mcatee_turn_rate_rad_s"][0]

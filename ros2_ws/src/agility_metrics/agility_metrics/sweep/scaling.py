@@ -5,8 +5,9 @@ batch (``Design``) and takes the weight per aircraft. C_Lmax and n_max are scale
 a copy of the :class:`Aircraft`: its C_Lmax table row is multiplied by ``cl_max_scale``
 and its ``load_factor_max`` by ``n_max_scale`` (floats, or arrays of the batch's shape,
 which every use in the core broadcasts against). For the point metrics, which take no
-``Design``, :func:`point_aircraft` also scales the roll-rate table, the spool time and the
-P_s-state change time.
+``Design``, :func:`point_aircraft` also scales the roll-rate table (the spool-time scale
+goes to the axial agility's own ``spool_time_scale``: see
+:func:`agility_metrics.sweep.tasks.point_columns`).
 """
 
 from __future__ import annotations
@@ -37,9 +38,13 @@ class ScaledTable:
         return values, clamped
 
     def __call__(self, *args):
+        """As the table's own call: (values, clamped), values of shape (k, *shape) for a
+        stacked table and of the points' shape for a single quantity."""
         values, clamped = self.fields(*args)
-        values = np.broadcast_arrays(*values)
-        return np.stack(values), clamped
+        values = np.stack(np.broadcast_arrays(*values))
+        t = self.table
+        lead = t.z.shape[:-2] if hasattr(t, "z") else t.y.shape[:-1]
+        return values.reshape(lead + values.shape[1:]), clamped
 
 
 def _plain(x):
@@ -64,14 +69,9 @@ def flight_aircraft(ac: Aircraft, cl_max_scale=1.0, n_max_scale=1.0) -> Aircraft
 
 def point_aircraft(ac: Aircraft, f: dict) -> Aircraft:
     """The aircraft of the point metrics of designs with factors ``f`` (batch arrays):
-    C_Lmax, n_max, the roll-rate limit, the spool time and the P_s-state change time."""
+    C_Lmax, n_max and the roll-rate limit scaled."""
     out = flight_aircraft(ac, f["cl_max_scale"], f["n_max_scale"])
     rr, rr_one = _plain(f["roll_rate_scale"])
-    sp, sp_one = _plain(f["spool_time_scale"])
-    changes = {}
-    if not rr_one:
-        changes["roll_rate_max_rad_s"] = ScaledTable(ac.roll_rate_max_rad_s, 0, rr)
-    if not sp_one:
-        changes["spool_time_s"] = ac.spool_time_s * sp
-        changes["ps_transition_time_s"] = ac.ps_transition_time_s * sp
-    return replace(out, **changes) if changes else out
+    if rr_one:
+        return out
+    return replace(out, roll_rate_max_rad_s=ScaledTable(ac.roll_rate_max_rad_s, 0, rr))

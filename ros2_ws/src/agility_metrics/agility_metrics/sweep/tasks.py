@@ -121,21 +121,40 @@ def fly_maneuver(spec: SweepSpec, m: ManeuverSpec, ac: Aircraft, f: dict, cols: 
             cols[f"{m.label}.error"][i] = f"metrics: {type(exc).__name__}: {exc}"
 
 
+#: point-metric keys of the axial agility -> its transition choice (point_metrics), which
+#: are evaluated again with the designs' spool-time scale
+AXIAL_KEYS = {"axial_agility": "point", "axial_agility_eq3": "eq3"}
+
+
 def point_columns(spec: SweepSpec, ac: Aircraft, f: dict, cols: dict) -> None:
-    """The point metrics of every design at the condition (one vectorised call)."""
+    """The point metrics of every design at the condition (one vectorised call); an
+    error leaves them null and says why in ``point.error``."""
     if not spec.point_metrics:
         return
-    from agility_metrics.point_metrics import point_metrics
+    from agility_metrics import point_metrics as pm
 
     n = len(cols["design_id"])
     mach, alt = _condition(spec, None, f, n)
-    w = ac.weight_n * np.asarray(f["weight_scale"], float)
-    with np.errstate(all="ignore"):
-        got = point_metrics(point_aircraft(ac, f), alt * FT_M, mach, weight_n=w,
-                            thrust_scale=np.asarray(f["thrust_scale"], float),
-                            wing_area_scale=np.asarray(f["wing_area_scale"], float))
+    kw = {"weight_n": ac.weight_n * np.asarray(f["weight_scale"], float),
+          "thrust_scale": np.asarray(f["thrust_scale"], float),
+          "wing_area_scale": np.asarray(f["wing_area_scale"], float)}
+    cols["point.error"] = [""] * n
+    got: dict = {}
+    try:
+        ac_p = point_aircraft(ac, f)
+        with np.errstate(all="ignore"):
+            got = pm.point_metrics(ac_p, alt * FT_M, mach, **kw)
+            spool = np.asarray(f["spool_time_scale"], float)
+            for prefix, transition in AXIAL_KEYS.items():
+                if np.any(spool != 1.0) and f"{prefix}_mps2" in got:
+                    aa = pm.axial_agility_point(ac_p, alt * FT_M, mach, spool_time_scale=spool,
+                                                transition=transition, **kw)
+                    got[f"{prefix}_mps2"] = aa.value_mps2
+                    got[f"{prefix}_transition_time_s"] = aa.transition_time_s
+    except (AgilityError, ValueError, TypeError, FloatingPointError) as exc:
+        cols["point.error"] = [f"{type(exc).__name__}: {exc}"] * n
     for k in spec.point_metrics:
-        v = np.broadcast_to(np.asarray(got[k], dtype=float), (n,)).astype(float)
+        v = np.broadcast_to(np.asarray(got.get(k, np.nan), dtype=float), (n,)).astype(float)
         cols[f"point.{k}"] = v
         cols[f"point.{k}.valid"] = np.isfinite(v)
 

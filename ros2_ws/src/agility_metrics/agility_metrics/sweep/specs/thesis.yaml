@@ -37,4 +37,4 @@ parameters:
   - {name: roll_rate_scale, label: roll_rate, levels_pct: [-50, -25, 25, 50]}
   - {name: spool_time_scale, label: power_time, levels_pct: [-50, -25, 25, 50]}
 design: {method: one_at_a_time}
-run: {batch_size: 29, dt_s: 0.01}
+run: {batch_size: 15, dt_s: 0.01}   # two tasks: both cores of a laptop busy
