@@ -67,6 +67,7 @@ def _same(a, b) -> None:
 def test_dask_equals_serial(spec, serial, client, tmp_path):
     res = run_sweep(spec, tmp_path, client=client)
     assert res.flown_designs == 8 and res.partitions == 4 and not res.failed
+    assert res.tasks == res.flown_tasks == 8  # per partition: the maneuver, the point metrics
     _same(tmp_path, serial)
     t = read_table(tmp_path)
     assert all(t.column("cc.completed").to_pylist())
@@ -85,7 +86,7 @@ def test_killed_worker_costs_only_its_tasks(spec, serial, client, tmp_path):
             killed.append(before[busy[0]])
             os.kill(before[busy[0]], signal.SIGKILL)
 
-    res = run_sweep(spec, tmp_path, client=client, on_partition=kill_one)
+    res = run_sweep(spec, tmp_path, client=client, on_piece=kill_one)
     assert killed, "no worker was busy after the first partition"
     assert not res.failed and res.flown_designs == 8
     _same(tmp_path, serial)
@@ -98,23 +99,25 @@ class Interrupt(Exception):
 
 
 def test_resume_flies_only_the_missing_designs(spec, serial, client, tmp_path):
-    written: list[int] = []
+    written: list[str] = []
 
-    def stop_after_two(p, table) -> None:
-        written.append(p.rows.size)
-        if len(written) == 2:
+    def stop_after_three(piece, table) -> None:
+        written.append(piece.name)
+        if len(written) == 3:
             raise Interrupt
 
     with pytest.raises(Interrupt):
-        run_sweep(spec, tmp_path, client=client, on_partition=stop_after_two)
-    parts = sorted((tmp_path / "partitions").glob("part-*.parquet"))
-    on_disk = sum(pq.read_metadata(p).num_rows for p in parts)
-    assert on_disk == 4 and not (tmp_path / "designs.parquet").exists()
+        run_sweep(spec, tmp_path, client=client, on_piece=stop_after_three)
+    on_disk = sorted(p.name for p in (tmp_path / "partitions").glob("part-*.parquet"))
+    assert on_disk == sorted(written) and not (tmp_path / "designs.parquet").exists()
+    complete = {n[:10] for n in on_disk if sum(m[:10] == n[:10] for m in on_disk) == 2}
+    assert all(pq.read_metadata(tmp_path / "partitions" / n).num_rows == 2 for n in on_disk)
     res = run_sweep(spec, tmp_path, client=client, resume=True)
-    assert res.reused_designs == 4 and res.flown_designs == 4
+    assert res.flown_tasks == 8 - 3
+    assert res.reused_designs == 2 * len(complete) and res.flown_designs == 8 - 2 * len(complete)
     _same(tmp_path, serial)
     again = run_sweep(spec, tmp_path, client=client, resume=True)
-    assert again.flown_designs == 0 and again.reused_designs == 8
+    assert again.flown_tasks == 0 and again.reused_designs == 8
 
 
 def test_cli_against_a_scheduler_address(serial, client, tmp_path):

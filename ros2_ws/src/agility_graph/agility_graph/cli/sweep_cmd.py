@@ -65,13 +65,13 @@ def run(args) -> int:
     finally:
         if client is not None:
             _close(client, own=not args.scheduler)
-    sys.stderr.write(f"agility sweep: flew {res.flown_designs} designs, reused "
-                     f"{res.reused_designs}, in {res.wall_s:.1f} s "
+    sys.stderr.write(f"agility sweep: flew {res.flown_designs} designs ({res.flown_tasks} of "
+                     f"{res.tasks} tasks), reused {res.reused_designs}, in {res.wall_s:.1f} s "
                      f"({res.rate:.1f} designs/s)\n")
     if res.failed:
         for f in res.failed:
             sys.stderr.write(f"agility sweep: FAILED {f}\n")
-        sys.stderr.write("agility sweep: rerun with --resume to fly the failed partitions\n")
+        sys.stderr.write("agility sweep: rerun with --resume to fly the failed tasks\n")
         return 1
     if not args.no_report:
         from agility_metrics.sweep.report import write_report

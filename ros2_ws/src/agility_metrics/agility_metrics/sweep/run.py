@@ -1,16 +1,18 @@
-"""Run a sweep: designs split into partitions, each one Dask task, written as it arrives.
+"""Run a sweep: designs split into partitions, each partition into pieces (one per maneuver
+and one for the point metrics), each piece one Dask task, written as it arrives.
 
 Layout of ``out``::
 
     manifest.json              the spec (and its digest), design and partition counts
-    partitions/part-NNNNN.parquet   one per task, written atomically (temporary + rename)
+    partitions/part-NNNNN-PIECE.parquet   one per task, written atomically (temporary +
+                               rename): ``design_id`` and the piece's columns
     designs.parquet, designs.csv    the final table, one row per design
 
 Partitions are fixed by the spec alone (each aircraft's designs in runs of
-``run.batch_size``), never by the cluster, so every partition's batch, and hence every
-bit of the table, is the same serially, on a LocalCluster or on any cluster. A worker
-that dies loses only its running tasks, which the scheduler gives to another worker;
-``resume`` skips the partitions already on disk (of the same spec digest).
+``run.batch_size``), never by the cluster, so every batch, and hence every bit of the
+table, is the same serially, on a LocalCluster or on any cluster. A worker that dies loses
+only its running tasks, which the scheduler gives to another worker; ``resume`` skips the
+pieces already on disk (of the same spec digest).
 """
 
 from __future__ import annotations
@@ -41,9 +43,21 @@ class Partition:
     index: int
     rows: np.ndarray  #: indices into the design table
 
+
+@dataclass(frozen=True)
+class Piece:
+    """One task: a partition's maneuver (its label) or its point metrics."""
+
+    partition: Partition
+    what: str
+
     @property
     def name(self) -> str:
-        return f"part-{self.index:05d}.parquet"
+        return f"part-{self.partition.index:05d}-{self.what}.parquet"
+
+    @property
+    def designs(self) -> int:
+        return int(self.partition.rows.size)
 
 
 @dataclass
@@ -51,8 +65,10 @@ class SweepResult:
     out: Path
     designs: int
     partitions: int
-    flown_designs: int = 0
-    reused_designs: int = 0
+    tasks: int = 0
+    flown_tasks: int = 0
+    flown_designs: int = 0  #: designs with a piece flown in this run
+    reused_designs: int = 0  #: designs whose every piece was on disk already
     failed: list[str] = field(default_factory=list)
     wall_s: float = 0.0
 
@@ -72,16 +88,15 @@ def plan(spec: SweepSpec, designs: dict) -> list[Partition]:
     return out
 
 
-def _payload(spec: SweepSpec, designs: dict, p: Partition) -> tuple[dict, dict]:
-    cols = {k: ([v[i] for i in p.rows] if isinstance(v, list) else np.asarray(v)[p.rows])
-            for k, v in designs.items()}
-    return cols, factors_of(spec, designs, p.rows)
+def _payload(spec: SweepSpec, designs: dict, p: Partition) -> tuple[str, np.ndarray, dict]:
+    aircraft = designs["aircraft"][int(p.rows[0])]
+    return aircraft, np.asarray(designs["design_id"])[p.rows], factors_of(spec, designs, p.rows)
 
 
-def _task(spec: SweepSpec, cols: dict, factors: dict) -> pa.Table:
-    from agility_metrics.sweep.tasks import fly_partition
+def _task(spec: SweepSpec, what: str, aircraft: str, design_id, factors: dict) -> pa.Table:
+    from agility_metrics.sweep.tasks import fly_piece
 
-    return fly_partition(spec, cols, factors)
+    return fly_piece(spec, what, aircraft, design_id, factors)
 
 
 def _write_atomic(table: pa.Table, path: Path) -> None:
@@ -90,13 +105,13 @@ def _write_atomic(table: pa.Table, path: Path) -> None:
     os.replace(tmp, path)
 
 
-def _finished(path: Path, p: Partition, designs: dict) -> bool:
-    """A partition file on disk holds exactly this partition's designs."""
+def _finished(path: Path, piece: Piece, designs: dict) -> bool:
+    """A piece's file on disk holds exactly its partition's designs."""
     try:
         ids = pq.read_table(path, columns=["design_id"]).column(0).to_numpy()
     except (OSError, pa.ArrowException, KeyError):
         return False
-    return np.array_equal(ids, np.asarray(designs["design_id"])[p.rows])
+    return np.array_equal(ids, np.asarray(designs["design_id"])[piece.partition.rows])
 
 
 def prepare_out(spec: SweepSpec, out: Path, resume: bool, n_designs: int,
@@ -114,7 +129,7 @@ def prepare_out(spec: SweepSpec, out: Path, resume: bool, n_designs: int,
                                 f"this spec {spec.digest()}); use another --out or drop "
                                 f"--resume")
         if not resume:
-            for f in parts.glob("part-*.parquet"):
+            for f in parts.glob("part-*"):
                 f.unlink()
         manifest.write_text(json.dumps({"digest": spec.digest(), "spec": spec.to_json(),
                                         "designs": n_designs, "partitions": n_parts},
@@ -136,83 +151,106 @@ def local_client(workers: int | None = None):
 
 def run_sweep(spec: SweepSpec, out: str | Path, client=None, resume: bool = False,
               progress: bool | None = None,
-              on_partition: Callable[[Partition, pa.Table], None] | None = None
-              ) -> SweepResult:
-    """Fly every partition not yet on disk (on ``client``, or serially in this process
-    when it is None), then write the final table. ``on_partition`` is called after each
-    partition is written (in completion order)."""
+              on_piece: Callable[[Piece, pa.Table], None] | None = None) -> SweepResult:
+    """Fly every piece not yet on disk (on ``client``, or serially in this process when
+    it is None), then write the final table. ``on_piece`` is called after each piece is
+    written (in completion order)."""
+    from agility_metrics.sweep.tasks import pieces
+
     out = Path(out)
     t0 = time.perf_counter()
     designs = build_designs(spec)
     parts = plan(spec, designs)
+    whats = pieces(spec)
     n = len(designs["design_id"])
     pdir = prepare_out(spec, out, resume, n, len(parts))
-    todo = [p for p in parts if not (resume and _finished(pdir / p.name, p, designs))]
-    res = SweepResult(out, n, len(parts))
-    res.reused_designs = n - sum(p.rows.size for p in todo)
+    every = [Piece(p, w) for p in parts for w in whats]
+    todo = [c for c in every if not (resume and _finished(pdir / c.name, c, designs))]
+    res = SweepResult(out, n, len(parts), len(every))
+    touched = {c.partition.index for c in todo}
+    res.flown_designs = sum(p.rows.size for p in parts if p.index in touched)
+    res.reused_designs = n - res.flown_designs
     from tqdm import tqdm
 
     show = sys.stderr.isatty() if progress is None else progress
+    # progress in designs: a piece counts for its share of its partition's designs
     bar = tqdm(total=n, initial=res.reused_designs, unit="design", file=sys.stderr,
                disable=not show, dynamic_ncols=True, smoothing=0.1)
+    share = 1.0 / max(1, len(whats))
 
-    def done(p: Partition, table: pa.Table) -> None:
-        _write_atomic(table, pdir / p.name)
-        res.flown_designs += p.rows.size
-        bar.update(p.rows.size)
-        if on_partition is not None:
-            on_partition(p, table)
+    def done(c: Piece, table: pa.Table) -> None:
+        _write_atomic(table, pdir / c.name)
+        res.flown_tasks += 1
+        bar.update(c.designs * share)
+        if on_piece is not None:
+            on_piece(c, table)
 
     try:
         if client is None:
-            for p in todo:
-                done(p, _task(spec, *_payload(spec, designs, p)))
+            for c in todo:
+                done(c, _task(spec, c.what, *_payload(spec, designs, c.partition)))
         elif todo:
             _run_dask(client, spec, designs, todo, done, res)
     finally:
         bar.close()
     res.wall_s = time.perf_counter() - t0
     if not res.failed:
-        write_table(out, parts, designs)
+        write_table(out, parts, whats, designs)
     return res
 
 
-def _run_dask(client, spec, designs, todo, done, res: SweepResult) -> None:
+def _run_dask(client, spec, designs, todo: list[Piece], done, res: SweepResult) -> None:
     from distributed import as_completed
 
     spec_f = client.scatter(spec, broadcast=True)
     futs = {}
-    for p in todo:
-        cols, factors = _payload(spec, designs, p)
-        fut = client.submit(_task, spec_f, cols, factors, key=f"sweep-{spec.digest()}-"
-                            f"{p.index:05d}-{os.getpid()}", retries=TASK_RETRIES)
-        futs[fut] = p
+    payloads: dict[int, tuple] = {}
+    for c in todo:
+        i = c.partition.index
+        if i not in payloads:
+            payloads[i] = _payload(spec, designs, c.partition)
+        fut = client.submit(_task, spec_f, c.what, *payloads[i],
+                            key=f"sweep-{spec.digest()}-{c.name}-{os.getpid()}",
+                            retries=TASK_RETRIES)
+        futs[fut] = c
     try:
         for fut in as_completed(list(futs)):
-            p = futs[fut]
+            c = futs[fut]
             try:
                 table = fut.result()
             except Exception as exc:  # noqa: BLE001 - a task that failed twice: report it
-                res.failed.append(f"{p.name}: {type(exc).__name__}: {exc}")
+                res.failed.append(f"{c.name}: {type(exc).__name__}: {exc}")
                 continue
             finally:
                 fut.release()
-            done(p, table)
+            done(c, table)
     finally:
         client.cancel([f for f in futs if not f.done()])
 
 
-def _designs_schema(designs: dict) -> list[str]:
-    return list(designs)
+def _design_table(designs: dict, rows: np.ndarray) -> pa.Table:
+    return pa.table({k: pa.array([v[i] for i in rows] if isinstance(v, list)
+                                 else np.asarray(v)[rows]) for k, v in designs.items()})
 
 
-def write_table(out: Path, parts: list[Partition], designs: dict) -> pa.Table:
-    """designs.parquet and designs.csv from the partitions, in design order; a column a
-    partition lacks (a metric none of its designs produced) is null there, and its valid
-    flag False."""
-    tables = [pq.read_table(out / PARTITIONS / p.name) for p in parts]
+def write_table(out: Path, parts: list[Partition], whats: list[str], designs: dict
+                ) -> pa.Table:
+    """designs.parquet and designs.csv: per partition, the design columns beside every
+    piece's columns; partitions in design order. A column a partition lacks (a metric none
+    of its designs produced) is null there, and its valid flag False."""
+    tables = []
+    for p in parts:
+        t = _design_table(designs, p.rows)
+        for w in whats:
+            piece = pq.read_table(out / PARTITIONS / Piece(p, w).name)
+            if not piece.column("design_id").equals(t.column("design_id")):
+                raise SpecError(f"{out}: {Piece(p, w).name} holds other designs; rerun "
+                                f"without --resume")
+            for name in piece.column_names[1:]:
+                t = t.append_column(name, piece.column(name))
+        tables.append(t)
     t = pa.concat_tables(tables, promote_options="default")
-    first = _designs_schema(designs)
+    first = list(designs)
     rest = sorted(c for c in t.column_names if c not in first)
     cols = {}
     for c in first + rest:

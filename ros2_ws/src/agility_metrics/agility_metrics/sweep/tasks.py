@@ -1,14 +1,16 @@
 """One sweep task: a batch of designs of one aircraft flown and measured, as an Arrow table.
 
-Each maneuver of the spec is flown once for the whole batch with the vectorised core
+A task is one *piece* of a partition: one maneuver of the spec, flown once for the whole
+batch with the vectorised core
 (:func:`agility_sim.maneuvers.fly` over per-aircraft Mach, altitude, weight and
 :class:`~agility_sim.state.Design` scales; C_Lmax and n_max through
 :mod:`agility_metrics.sweep.scaling`). A batch the core refuses is flown design by
-design, so one bad design costs only its own row's values. The metrics come from the
+design, so one bad design costs only its own row's values; or the partition's point
+metrics, in one vectorised call. The metrics come from the
 metric library (``maneuver_metrics``, ``trajectory``, ``point_metrics``); nothing is
 computed here. Columns (SI, units in the names):
 
-* the design's columns (``design_id``, ``aircraft``, parameter labels, method columns);
+* ``design_id`` (the design's other columns are the run's: :mod:`agility_metrics.sweep.run`);
 * per maneuver label L: ``L.completed``, ``L.reason``, ``L.error``, every trajectory output
   ``L.out.KEY`` and every maneuver metric ``L.KEY``, each with ``... .valid``;
 * ``point.KEY`` and ``point.KEY.valid`` for the point metrics at the condition.
@@ -165,16 +167,26 @@ def _aircraft(name: str) -> Aircraft:
     return load_aircraft(name)
 
 
-def fly_partition(spec: SweepSpec, design_cols: dict, factors: dict) -> pa.Table:
-    """Fly and measure one partition (designs of one aircraft): its Arrow table."""
-    aircraft = design_cols["aircraft"][0]
-    if any(a != aircraft for a in design_cols["aircraft"]):
-        raise ValueError("fly_partition: one aircraft per partition")
+#: the piece of a partition that holds the point metrics
+POINT = "point"
+
+
+def pieces(spec: SweepSpec) -> list[str]:
+    """The pieces of every partition, each one task: the maneuver labels, then ``point``
+    (when the spec asks for point metrics)."""
+    return [m.label for m in spec.maneuvers] + ([POINT] if spec.point_metrics else [])
+
+
+def fly_piece(spec: SweepSpec, piece: str, aircraft: str, design_id, factors: dict
+              ) -> pa.Table:
+    """One piece of a partition (designs of one aircraft): one maneuver flown as a batch
+    and measured, or the point metrics; its Arrow table (``design_id`` and its columns)."""
     ac = _aircraft(aircraft)
-    cols: dict = {k: (list(v) if isinstance(v, list) else np.asarray(v))
-                  for k, v in design_cols.items()}
-    for m in spec.maneuvers:
+    cols: dict = {"design_id": np.asarray(design_id, dtype=np.int64)}
+    if piece == POINT:
+        point_columns(spec, ac, factors, cols)
+    else:
+        m = next(m for m in spec.maneuvers if m.label == piece)
         fly_maneuver(spec, m, ac, factors, cols)
-    point_columns(spec, ac, factors, cols)
     # NaN (no value: a loop-top output of a flight without a loop top) is stored as null
     return pa.table({k: pa.array(v, from_pandas=True) for k, v in cols.items()})
