@@ -250,3 +250,31 @@ def test_point_metrics_take_every_scale_factor():
     assert cols["point.torsional_agility_rate_limit_rad_s2"][2] < \
         cols["point.torsional_agility_rate_limit_rad_s2"][0]
     assert cols["point.mcatee_turn_rate_rad_s"][1] < cols["point.mcatee_turn_rate_rad_s"][0]
+
+
+@pytest.mark.slow
+def test_the_thesis_spec_flies_the_studys_runs(tmp_path):
+    """Trajectory 3 of the bundled thesis spec at T/W +10 % (thrust) is the study's run
+    t3-tw_w_fixed+10: the same flight, so the same outputs (to a batch's rounding)."""
+    import dataclasses
+
+    from agility_metrics.study.headless import fly_one
+    from agility_metrics.study.matrix import build_matrix
+    from agility_metrics.sweep.run import read_table, run_sweep
+    from agility_metrics.trajectory import trajectory_outputs
+
+    thesis = load_spec("thesis")
+    t3 = next(m for m in thesis.maneuvers if m.label == "t3")
+    tw = next(p for p in thesis.parameters if p.label == "tw_w_fixed")
+    spec = dataclasses.replace(thesis, maneuvers=(t3,), point_metrics=(),
+                               parameters=(dataclasses.replace(tw, levels_pct=(0.0, 10.0)),))
+    run_sweep(spec, tmp_path)
+    t = read_table(tmp_path).to_pydict()
+    assert t["oat_level_pct"] == [0.0, 10.0]
+    study = {s.run_id: s for s in build_matrix(trajectories=(3,), metrics=False,
+                                               control=False)}
+    ac = load_aircraft("f99a")
+    for i, rid in enumerate(("t3-baseline", "t3-tw_w_fixed+10")):
+        want = trajectory_outputs(fly_one(study[rid], ac).history)
+        for k in ("time_s", "downrange_m", "altitude_m", "energy_ratio"):
+            assert t[f"t3.out.{k}"][i] == pytest.approx(want[k], rel=1e-9), (rid, k)

@@ -78,7 +78,7 @@ def write_report(spec: SweepSpec, table: pa.Table, out: str | Path) -> Path:
         charts.tornado(tv, f"{key_label}: trajectory outputs ({aircraft0})", key_label,
                        rdir / "tornado.png")
         md += ["![tornado](tornado.png)", "",
-               "| output | " + " | ".join(params) + " | fit R^2 |",
+               "| output | " + " | ".join(params) + " | lowest fit R^2 |",
                "|---|" + "---|" * (len(params) + 1)]
         for o in outs:
             got = {r["parameter"]: r for r in sel if r["response"] == o}
