@@ -237,3 +237,12 @@ def test_unknown_controls_is_a_one_line_error(tmp_path):
     r = subprocess.run([str(AGILITY), "envelope", "--out", str(tmp_path), "--controls", "x"],
                        capture_output=True, text=True)
     assert r.returncode == 2 and "controls" in r.stderr and "Traceback" not in r.stderr
+
+
+def test_no_progress_bar_off_a_terminal():
+    """Under pytest stderr is captured, not a terminal: no bar, so no ``\\r`` frames."""
+    from agility_metrics.envelope.trajectory_charts import _progress
+
+    cb, close = _progress("combat cycles", True)
+    assert cb is None
+    close()

@@ -5,7 +5,9 @@
   module compares an event with a bare 3 or 4;
 * state channels: ``Outputs`` = ``AircraftState`` fields = ``agility_sim.channels``;
 * state flags: ``agility_sim.state.FLAG_*`` = the ``AircraftState`` constants;
-* topics: the graph's QoS table names exactly the topics of ``agility_metrics.bag.topics``.
+* topics: the graph's QoS table names exactly the topics of ``agility_metrics.bag.topics``;
+* metric families: the launcher, the metric node and setup.py take them from the registry
+  (one ``metric`` executable, not one per family).
 """
 
 from __future__ import annotations
@@ -103,3 +105,19 @@ def test_no_topic_name_literal_outside_the_table():
            for p in sorted(SRC.rglob("*.py")) if p != table and "launch" not in p.parts
            for i, line in enumerate(p.read_text().splitlines(), 1) if pat.search(line)]
     assert not bad, "\n".join(bad)
+
+
+def test_metric_families_come_from_the_registry():
+    pytest.importorskip("rclpy")
+    from agility_graph.launcher import METRIC_FAMILIES, metric_specs
+    from agility_graph.nodes import metric
+    from agility_metrics.metrics.registry import NODE_FAMILIES
+
+    assert METRIC_FAMILIES == NODE_FAMILIES == metric.FAMILIES
+    specs = metric_specs(NODE_FAMILIES)
+    assert {s.executable for s in specs} == {"metric"}
+    assert [s.params["family"] for s in specs] == list(NODE_FAMILIES)
+    setup = (SRC / "agility_graph" / "setup.py").read_text()
+    scripts = re.findall(r"'(\w+) = agility_graph\.nodes\.", setup)
+    assert sorted(scripts) == ["flight_dynamics", "maneuver_script", "metric", "player",
+                               "recorder"]

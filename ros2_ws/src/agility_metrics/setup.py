@@ -7,7 +7,9 @@ setup(
     version='0.1.0',
     packages=find_packages(exclude=['test']),
     # data read through the package (importlib.resources), not through the source tree
-    package_data={'agility_metrics': ['study/*.txt', 'sweep/specs/*.yaml']},
+    package_data={'agility_metrics': ['study/*.txt', 'sweep/specs/*.yaml',
+                                      'reduction/examples/*.yaml',
+                                      'reduction/examples/*.md']},
     data_files=[
         ('share/ament_index/resource_index/packages', ['resource/' + package_name]),
         ('share/' + package_name, ['package.xml']),

@@ -8,6 +8,8 @@ setup(
     name=package_name,
     version='0.1.0',
     packages=find_packages(exclude=['test']),
+    # bundled aircraft files, found beside the module (agility_sim.aircraft.BUNDLED_DIR)
+    package_data={'agility_sim': ['aircraft/*.yaml', 'aircraft/*.md']},
     data_files=[
         ('share/ament_index/resource_index/packages', ['resource/' + package_name]),
         ('share/' + package_name, ['package.xml']),

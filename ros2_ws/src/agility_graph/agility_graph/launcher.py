@@ -30,6 +30,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 import yaml
+from agility_metrics.metrics.registry import NODE_FAMILIES
 from agility_sim.card import CardEntry, encode_entry
 from agility_sim.events import EventKind, is_closing
 
@@ -48,7 +49,7 @@ from agility_graph.qos import (
     STATE,
 )
 
-METRIC_FAMILIES = ("ta", "aa", "kalviste", "dorn", "herbst", "pa")
+METRIC_FAMILIES = NODE_FAMILIES  #: the metric registry's node families
 #: real-time mode: scheduling of flight_dynamics and maneuver_script (SCHED_FIFO where the
 #: process may, else this niceness)
 REALTIME_FIFO_PRIORITY = 10
@@ -61,9 +62,8 @@ TOPOLOGY: dict[tuple[str, str], tuple[tuple[str, ...], tuple[str, ...]]] = {
         (STATE.name, CLOCK.name, POSE.name, PATH.name, RUN_INFO.name),
         (COMMAND.name, EVENT.name)),
     ("agility_graph", "maneuver_script"): ((COMMAND.name, EVENT.name), (STATE.name,)),
-    **{("agility_graph", f"metric_{f}"): ((METRIC.name, METRICS.name),
-                                             (STATE.name, EVENT.name, RUN_INFO.name))
-       for f in METRIC_FAMILIES},
+    ("agility_graph", "metric"): ((METRIC.name, METRICS.name),
+                                  (STATE.name, EVENT.name, RUN_INFO.name)),
     ("agility_graph", "recorder"): ((), ("*",)),
     ("agility_graph", "player"): (("*",), ()),
 }
@@ -374,7 +374,7 @@ class Graph:
         self.executor.spin_once(timeout_sec=0.02)
 
     def _loop(self) -> None:
-        metric_nodes = {s.name for s in self.specs if s.executable.startswith("metric_")}
+        metric_nodes = {s.name for s in self.specs if s.executable == "metric"}
         t0 = time.monotonic()
         i = 0
         while i < self.n:
@@ -457,8 +457,11 @@ def metric_specs(families: Sequence[str], respawn: bool = False,
                  herbst_period_s: float = 0.1) -> list[NodeSpec]:
     out = []
     for f in families:
-        params = {"herbst_period_s": herbst_period_s} if f == "herbst" else {}
-        out.append(NodeSpec.of("agility_graph", f"metric_{f}", params, respawn=respawn))
+        params = {"family": f}
+        if f == "herbst":
+            params["herbst_period_s"] = herbst_period_s
+        out.append(NodeSpec.of("agility_graph", "metric", params, name=f"metric_{f}",
+                               respawn=respawn))
     return out
 
 

@@ -1,21 +1,19 @@
 """ROS 2 launch file of the agility graph, for users with a full ROS 2 install (untested
 here: this project's own launcher, ``./agility fly``, is what runs and is tested).
 
-    ros2 launch agility_metrics agility_graph.launch.py maneuver:=combat_cycle bag:=bags/run1
+    ros2 launch agility_graph agility_graph.launch.py maneuver:=combat_cycle bag:=bags/run1
 
 It starts the same executables with the same parameters as ``./agility fly`` does, except
 the start handshake: without the launcher there is no ``/agility/go``, so flight_dynamics
 starts once its state publisher has matched every subscriber of the graph.
 """
 
-import json
-
+from agility_metrics.metrics.registry import NODE_FAMILIES as FAMILIES
+from agility_sim.card import CardEntry, encode_entry
 from launch import LaunchDescription
 from launch.actions import DeclareLaunchArgument, OpaqueFunction
 from launch.substitutions import LaunchConfiguration
 from launch_ros.actions import Node
-
-FAMILIES = ("ta", "aa", "kalviste", "dorn", "herbst", "pa")
 
 
 def _nodes(context):
@@ -24,8 +22,7 @@ def _nodes(context):
     bag = LaunchConfiguration("bag").perform(context)
     dt = float(LaunchConfiguration("dt_s").perform(context))
     mode = LaunchConfiguration("mode").perform(context)
-    card = [json.dumps({"name": maneuver, "mach": None, "altitude_ft": None, "set": {}},
-                       sort_keys=True)]
+    card = [encode_entry(CardEntry(maneuver))]
     readers = 1 + len(FAMILIES) + 1  # maneuver_script, metric nodes, recorder
     nodes = [
         Node(package="agility_graph", executable="flight_dynamics", output="screen",
@@ -37,7 +34,8 @@ def _nodes(context):
         Node(package="agility_graph", executable="recorder", output="screen",
              parameters=[{"bag": bag}]),
     ]
-    nodes += [Node(package="agility_graph", executable=f"metric_{f}", output="screen")
+    nodes += [Node(package="agility_graph", executable="metric", name=f"metric_{f}",
+                   output="screen", parameters=[{"family": f}])
               for f in FAMILIES]
     return nodes
 

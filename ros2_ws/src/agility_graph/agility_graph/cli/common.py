@@ -10,7 +10,7 @@ import sys
 from agility_metrics.jsonio import dumps
 from agility_sim.aircraft import Aircraft, load_aircraft
 from agility_sim.errors import AgilityError, InputRangeError
-from agility_sim.units import FT_M, PSF_PA
+from agility_sim.units import FT_M
 
 ALT_FT_RANGE = (0.0, 60000.0)
 
@@ -50,21 +50,6 @@ def check_mach(ac: Aircraft, value: float) -> float:
         raise InputRangeError("--mach", value,
                               f"0.05..{ac.mach_max:g} (the aircraft's Mach limit)")
     return value
-
-
-#: SI units of metric values -> (factor, the thesis's display units), for printing only.
-DISPLAY_UNITS: dict[str, tuple[float, str]] = {
-    "m*s": (1 / FT_M, "ft*s"), "m": (1 / FT_M, "ft"), "m/s": (1 / FT_M, "ft/s"),
-    "m/s^2": (1 / FT_M, "ft/s^2"), "m/s^3": (1 / FT_M, "ft/s^3"),
-    "rad": (180.0 / math.pi, "deg"), "rad/s": (180.0 / math.pi, "deg/s"),
-    "rad/s^2": (180.0 / math.pi, "deg/s^2"), "1/(m*s)": (FT_M, "1/(ft*s)"),
-    "1/(m^2*s^2)": (FT_M**2, "1/(ft*s)^2"), "Pa": (1 / PSF_PA, "lb/ft^2"),
-}
-
-
-def display_units(units: str) -> tuple[float, str]:
-    """(factor, label) that turn an SI metric value into the thesis's units."""
-    return DISPLAY_UNITS.get(units, (1.0, units))
 
 
 def print_json(obj) -> None:

@@ -13,12 +13,12 @@ import math
 from pathlib import Path
 from typing import NamedTuple
 
+from agility_metrics.display import label, metric_factor
 from agility_metrics.study.settings import KALVISTE_CONTROLS, SCISSORS_GEOMETRY
 from agility_sim.units import DEG_RAD, FT_M
 
 from agility_graph.cli.common import (
     add_aircraft_arg,
-    display_units,
     fail,
     get_aircraft,
     print_json,
@@ -173,19 +173,21 @@ def comparison_rows(entries, summaries) -> list[dict]:
 
 
 def print_table(rows: list[dict]) -> None:
-    head = f"{'maneuver':<26} {'quantity':<28} {'ours':>14} {'thesis':>14} {'diff':>8}  source"
+    head = (f"{'maneuver':<26} {'quantity':<34} {'ours':>12} {'thesis':>12} {'diff':>8}  "
+            "source")
     print(head)
     print("-" * len(head))
     for r in rows:
-        factor, shown = display_units(r["units"])
+        factor, shown = metric_factor(r["key"], r["units"])
 
         def fmt(v, factor=factor):
             return "n/a" if v is None or not math.isfinite(v) else f"{v * factor:.5g}"
 
         diff = "" if r["diff_pct"] is None else f"{r['diff_pct']:+.1f}%"
         flag = "" if r["valid"] else f"  INVALID: {r['reason']}"
-        print(f"{r['maneuver']:<26} {r['key']:<28} {fmt(r['ours']):>14} {fmt(r['thesis']):>14} "
-              f"{diff:>8}  {r['source']} [{shown}]{flag}")
+        quantity = f"{label(r['key'])} [{shown}]"
+        print(f"{r['maneuver']:<26} {quantity:<34} {fmt(r['ours']):>12} {fmt(r['thesis']):>12} "
+              f"{diff:>8}  {r['source']}{flag}")
 
 
 def run(args) -> int:

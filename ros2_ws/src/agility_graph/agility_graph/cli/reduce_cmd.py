@@ -58,7 +58,7 @@ def _options(args):
 
 
 def print_text(red) -> None:
-    from agility_metrics.reduction.tables import display
+    from agility_metrics.display import display, label
 
     for inp in red.inputs:
         if inp.error:
@@ -85,7 +85,7 @@ def print_text(red) -> None:
                 extra = f"  [live: {live['agreement']}]" if live else ""
                 val = f"{dv:.5g} {du}" if math.isfinite(dv) else "-"
                 why = f"  ({m.reason})" if m.reason else ""
-                print(f"      {m.name:28s} {val:>22s}  {state}{why}{extra}")
+                print(f"      {label(m.name):34s} {val:>22s}  {state}{why}{extra}")
 
 
 def run(args) -> int:

@@ -90,7 +90,8 @@ def run(args) -> int:
     sys.stderr.write(f"agility study: {len(specs)} runs ({mode}, {jobs} jobs) -> {bags}\n")
     from tqdm import tqdm
 
-    bar = tqdm(total=len(specs), unit="run", file=sys.stderr, dynamic_ncols=True)
+    bar = tqdm(total=len(specs), unit="run", file=sys.stderr, dynamic_ncols=True,
+               disable=not sys.stderr.isatty())  # a bar only on a terminal
     failed: list[str] = []
 
     def progress(o) -> None:

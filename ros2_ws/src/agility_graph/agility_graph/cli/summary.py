@@ -6,6 +6,7 @@ from __future__ import annotations
 import csv
 
 import numpy as np
+from agility_metrics.display import label, metric_factor
 from agility_metrics.maneuver_metrics import (
     compute_maneuver_metrics,
     metric_context,
@@ -16,8 +17,6 @@ from agility_sim.errors import AgilityError
 from agility_sim.events import event_dicts
 from agility_sim.maneuvers.runner import FlightRun
 from agility_sim.units import FT_M, deg
-
-from agility_graph.cli.common import display_units
 
 
 def write_csv(path: str, history: dict[str, np.ndarray]) -> None:
@@ -59,11 +58,11 @@ def flight_metrics(run: FlightRun, history: dict[str, np.ndarray], events: list[
 def _metric_text(name: str, m: dict) -> str:
     """One metric for the human-readable summary, in the thesis's units."""
     value, units = m["value"], m["units"]
-    factor, shown = display_units(units)
+    factor, shown = metric_factor(name, units)
     text = "n/a" if value is None or not np.isfinite(value) else f"{value * factor:.5g} {shown}"
     note = "" if m["valid"] and not m["reason"] else f"  [{'' if m['valid'] else 'INVALID: '}" \
         f"{m['reason']}]"
-    return f"  {name:<34} {text}{note}"
+    return f"  {label(name):<34} {text}{note}"
 
 
 def print_summary(summary: dict) -> None:

@@ -9,25 +9,28 @@ and the maneuver parameters come from the latched run description, so a replay n
 aircraft file. A node that starts in the middle of a maneuver (restarted) skips it and
 resumes with the next one.
 
-Families (executables): ``metric_ta`` (Eidetics torsional agility), ``metric_aa`` (axial
-agility), ``metric_kalviste`` (DT, V/V_c, CCT), ``metric_dorn`` (EA, A_LAT),
-``metric_herbst`` (Herbst agility, also continuously), ``metric_pa`` (pitch agility, and
-every remaining metric: McAtee, T/W, W/S), so that together they publish every metric.
+One executable, ``metric``, runs any family (parameter ``family``; the launcher names the
+node ``metric_<family>``). Which family publishes which metric is the metric registry's
+``node`` column (:mod:`agility_metrics.metrics.registry`): ``ta`` (Eidetics torsional
+agility), ``aa`` (axial agility), ``kalviste`` (DT, V/V_c, CCT), ``dorn`` (EA, A_LAT),
+``herbst`` (Herbst agility, also continuously), ``pa`` (pitch agility, and every remaining
+metric: McAtee, T/W, W/S), so that together they publish every metric.
 """
 
 from __future__ import annotations
 
 import json
-import re
-from collections.abc import Callable
 
 from agility_metrics.maneuver_metrics import (
     compute_maneuver_metrics,
     herbst_point,
     metric_context,
 )
+from agility_metrics.metrics.registry import CATCH_ALL as REGISTRY_CATCH_ALL
+from agility_metrics.metrics.registry import NODE_FAMILIES, node_family
 from agility_msgs.msg import AgilityMetric, AgilityMetricArray, AircraftState, ManeuverEvent
 from agility_sim.card import aircraft_from_info, card_from_info
+from agility_sim.errors import InputRangeError
 from agility_sim.events import as_flown, event_dicts, final_step
 from std_msgs.msg import String
 
@@ -36,30 +39,27 @@ from agility_graph.drain import take_pending
 from agility_graph.graph_node import GraphNode, run_node
 from agility_graph.qos import EVENT, METRIC, METRICS, RUN_INFO, STATE
 
-FAMILIES: dict[str, str] = {
-    "ta": r"^(torsional_agility|roll_capture_time|roll_time_90|turn_rate_rad_s)",
-    "aa": r"^(axial_agility|transition_time|delta_ps)",
-    "kalviste": r"^(dt_m_s|turn_diameter|turn_time|v_over_vc|two_turn|combat_cycle|radial_)",
-    "dorn": r"^(energy_agility|inverse_dt|a_lat)",
-    "herbst": r"^herbst_",
-    "pa": r"^pitch_",
-}
-CATCH_ALL = "pa"  #: the family that also takes every metric no other family claims
+#: the live node families (the registry's); each is one ``metric`` process, family=<name>
+FAMILIES = NODE_FAMILIES
+#: the family that also takes every metric without a registry row
+CATCH_ALL = REGISTRY_CATCH_ALL
 
 
 def family_of(name: str) -> str:
-    for fam, pattern in FAMILIES.items():
-        if fam != CATCH_ALL and re.match(pattern, name):
-            return fam
-    return CATCH_ALL
+    """The node family that publishes metric ``name`` (from the metric registry)."""
+    return node_family(name)
 
 
 class MetricNode(GraphNode):
     """Computes the metrics of one family as each maneuver completes."""
 
-    def __init__(self, family: str) -> None:
-        super().__init__(f"metric_{family}", batch_period_s=0.05)
-        self.family = family
+    def __init__(self, family: str | None = None) -> None:
+        super().__init__(f"metric_{family}" if family else "metric", batch_period_s=0.05)
+        # the family: the parameter, else the node's name (metric_<family>)
+        default = family or self.get_name().removeprefix("metric_")
+        self.family = str(self.param("family", default))
+        if self.family not in FAMILIES:
+            raise InputRangeError("family", self.family, ", ".join(FAMILIES))
         self.herbst_period_s = float(self.param("herbst_period_s", 0.1))
         self.metric_pub = self.pub(METRIC)
         self.array_pub = self.pub(METRICS)
@@ -190,16 +190,6 @@ class MetricNode(GraphNode):
             d.pop(i, None)
 
 
-def make_main(family: str) -> Callable[[list[str] | None], int]:
-    def main(args: list[str] | None = None) -> int:
-        return run_node(lambda: MetricNode(family), args)
-    main.__doc__ = f"Run the metric_{family} node."
-    return main
-
-
-main_ta = make_main("ta")
-main_aa = make_main("aa")
-main_kalviste = make_main("kalviste")
-main_dorn = make_main("dorn")
-main_herbst = make_main("herbst")
-main_pa = make_main("pa")
+def main(args: list[str] | None = None) -> int:
+    """Run one metric node; its family is the ``family`` parameter (or its name)."""
+    return run_node(MetricNode, args)

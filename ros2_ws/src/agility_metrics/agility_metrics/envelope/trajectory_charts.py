@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import dataclasses
 import math
+import sys
 from pathlib import Path
 
 import numpy as np
@@ -50,12 +51,13 @@ def controls_params(controls: str) -> dict[str, float]:
 
 
 def _progress(desc: str, enabled: bool):
-    """A ``fly(progress=...)`` callback driving a tqdm bar on stderr, and its closer."""
-    if not enabled:
+    """A ``fly(progress=...)`` callback driving a tqdm bar on stderr, and its closer; no bar
+    unless ``enabled`` and stderr is a terminal (a pipe or a log gets no ``\\r`` frames)."""
+    if not (enabled and sys.stderr.isatty()):
         return None, lambda: None
     from tqdm import tqdm
 
-    bar = tqdm(total=1, desc=desc, unit="step", leave=False)
+    bar = tqdm(total=1, desc=desc, unit="step", leave=False, file=sys.stderr)
 
     def update(k: int, total: int) -> None:
         if bar.total != total:

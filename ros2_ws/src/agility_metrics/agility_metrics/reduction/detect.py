@@ -1,23 +1,23 @@
 """Test-point detection from the time history alone (no maneuver events needed).
 
-Each detector looks for the signature of one kind of test point, in this order (an earlier
-one claims its time span, so later ones do not reuse it):
+Each detector looks for the signature of one kind of test point, in this order, which is
+:meth:`Detector.detect`'s (an earlier one claims its time span, so later ones do not reuse
+it):
 
 1. ``max_accel`` (thesis trajectory 3): wings level, N_z unloaded from >= 1.3 to <= 0.5 and
    held there, with CAS gaining >= 10 m/s.
 2. ``power_transition`` (Eidetics AA): throttle moves of >= 0.3 of its range, grouped
    while the dwells between them are <= 30 s; the dwell before the first and after the
    last bound the test point.
-3. ``vertical_loop`` (trajectory 1): a wings-level pull (N_z >= 1.5) taking the flight
-   path past 60 deg.
-4. ``pitch_capture`` (Eidetics PA): a wings-level pull or push that changes the pitch
-   attitude by >= 5 deg and then holds it (|q| <= 2 deg/s for 1 s).
-5. Turn episodes: from a roll-in to a roll-out, with |bank| >= 30 deg cores merged across
+3. Turn episodes: from a roll-in to a roll-out, with |bank| >= 30 deg cores merged across
    reversals. An episode with two or more bank reversals is ``scissors``; one with a roll of
    45-135 deg from a stabilised loaded turn (N_z >= 1.5) is ``loaded_roll`` (TA); a single
    large reversal is ``scissors``; a roll-in from wings level with >= 150 deg of heading
    change is ``combat_cycle`` (DT, V/Vc, CCT, EA; the unload and acceleration after it are
    included); otherwise a steady part of >= 3 s (no roll) is ``level_turn``.
+4. Wings-level pulls: ``vertical_loop`` (trajectory 1), a pull (N_z >= 1.5) taking the
+   flight path past 60 deg; else ``pitch_capture`` (Eidetics PA), a pull or push that
+   changes the pitch attitude by >= 5 deg and then holds it (|q| <= 2 deg/s for 1 s).
 
 Thresholds are in :class:`Thresholds`. Windows get up to ``pre_margin_s`` of the data
 before (none for combat cycles and scissors, whose metrics count from the roll-in) and
@@ -74,6 +74,19 @@ class Thresholds:
     accel_gain_mps: float = 10.0
     pre_margin_s: float = 1.0  #: steady data kept before a test point (not combat/scissors)
     post_margin_s: float = 0.5
+    # checks of a detected test point (flags) and the edges of a turn episode
+    altitude_band_m: float = 200 * FT_M  #: altitude held within this of the entry
+    load_band_nz: float = 0.5  #: N_z held within +- this (loaded roll; level-turn spread)
+    roll_search_s: float = 5.0  #: how far back a roll-in (or a loaded roll's entry) is sought
+    roll_in_bank_deg: float = 2.0  #: a roll-in starts where |bank| falls to this
+    roll_in_slack_deg: float = 0.5  #: |bank| may grow this much between samples going back
+    roll_out_bank_deg: float = 5.0  #: a roll-out ends where |bank| falls to this
+    loaded_entry_bank_deg: float = 20.0  #: a loaded roll starts from at least this bank
+    bank_capture_deg: float = 5.0  #: a bank angle is captured within this of the target
+    capture_margin_s: float = 0.5  #: data kept after a capture
+    unload_nz: float = 1.1  #: a combat cycle is unloaded at N_z <= this (and wings level)
+    unload_bank_deg: float = 5.0  #: ... with |bank| <= this
+    speed_regained_mps: float = KT  #: the entry speed is regained within this
 
 
 @dataclass
@@ -282,9 +295,10 @@ class Detector:
             tp.info["transitions"] = float(len(g))
             tp.info["throttle_source"] = f.throttle_source  # type: ignore[assignment]
             dh = float(np.max(np.abs(f.alt[before:after] - f.alt[before])))
-            if dh > 200 * FT_M:
+            if dh > th.altitude_band_m:
                 tp.flags.append(f"altitude not held: {dh / FT_M:.0f} ft from the first dwell "
-                                "(> 200 ft; the P_s states are not at one altitude)")
+                                f"(> {th.altitude_band_m / FT_M:.0f} ft; the P_s states are not "
+                                "at one altitude)")
             self._claim(before, after, tp)
 
     def _dwell_start(self, a: int) -> int:
@@ -401,8 +415,10 @@ class Detector:
     def _roll_in(self, a: int) -> int:
         f = self.f
         i = a
-        lim = max(0, a - f.k(5.0))
-        while i > lim and abs(f.bank[i - 1]) > 2.0 and abs(f.bank[i - 1]) <= abs(f.bank[i]) + 0.5:
+        th = self.th
+        lim = max(0, a - f.k(th.roll_search_s))
+        while (i > lim and abs(f.bank[i - 1]) > th.roll_in_bank_deg
+               and abs(f.bank[i - 1]) <= abs(f.bank[i]) + th.roll_in_slack_deg):
             i -= 1
         while i > lim and abs(f.p[i - 1]) > self.th.roll_still_deg_s:
             i -= 1
@@ -412,7 +428,8 @@ class Detector:
         f = self.f
         j = b
         still = self.th.roll_still_deg_s
-        while j < f.n and (abs(f.bank[j - 1]) > 5.0 or abs(f.p[j - 1]) > still):
+        while j < f.n and (abs(f.bank[j - 1]) > self.th.roll_out_bank_deg
+                           or abs(f.p[j - 1]) > still):
             j += 1
         return min(j, f.n)
 
@@ -441,7 +458,7 @@ class Detector:
     def _classify(self, s: int, a: int, b: int, e: int) -> None:
         f, th = self.f, self.th
         rolls = self._rolls(s, e)
-        loaded = [r for r in rolls if abs(f.bank[r[0]]) >= 20.0
+        loaded = [r for r in rolls if abs(f.bank[r[0]]) >= th.loaded_entry_bank_deg
                   and float(np.min(f.nz[r[0]:r[1] + 1])) >= th.loaded_nz]
         big_rev = [r for r in loaded if abs(r[2]) > th.reversal_min_deg
                    or (np.sign(f.bank[r[0]]) != np.sign(f.bank[r[1]])
@@ -469,7 +486,7 @@ class Detector:
             self._claim(s, e, tp)
             return
         dpsi = np.abs(f.psi[s:e] - f.psi[s])
-        rolled_in = abs(f.bank[s]) < 15.0
+        rolled_in = abs(f.bank[s]) < th.bank_level_deg
         if rolled_in and float(dpsi.max()) >= th.heading_cycle_deg:
             self._combat_cycle(s, e, dpsi)
             return
@@ -486,22 +503,25 @@ class Detector:
         f, th = self.f, self.th
         a, b, d = r
         target = f.bank[b]
-        still = (np.abs(f.p) <= th.roll_still_deg_s) & (np.abs(f.bank - target) <= 5.0)
+        still = (np.abs(f.p) <= th.roll_still_deg_s) & (np.abs(f.bank - target)
+                                                         <= th.bank_capture_deg)
         cap = _held(still, b - 1, f.k(HOLD_SLACK * 0.5))
         tp = TestPoint("loaded_roll", 0.0, 0.0)
-        start = max(s, a - f.k(5.0))
+        start = max(s, a - f.k(th.roll_search_s))
         tp.marks = [(f.at(a), f"roll start ({f.bank[a]:.0f} deg)")]
         nz0 = float(f.nz[max(a - 1, 0)])
         if cap >= 0:
-            end = min(f.n, cap + f.k(0.5))
+            end = min(f.n, cap + f.k(th.capture_margin_s))
             tp.marks.append((f.at(cap), f"bank captured ({target:.0f} deg)"))
         else:
             end = e
-            tp.flags.append("capture not reached: bank not held within 5 deg and 5 deg/s "
-                            "for 0.5 s")
+            tp.flags.append(f"capture not reached: bank not held within "
+                            f"{th.bank_capture_deg:g} deg and {th.roll_still_deg_s:g} deg/s "
+                            f"for {HOLD_SLACK * 0.5:g} s")
         dn = float(np.max(np.abs(f.nz[a:end] - nz0)))
-        if dn > 0.5:
-            tp.flags.append(f"N_z not held: left +-0.5 g of {nz0:.2f} g (by {dn:.2f} g)")
+        if dn > th.load_band_nz:
+            tp.flags.append(f"N_z not held: left +-{th.load_band_nz:g} g of {nz0:.2f} g "
+                            f"(by {dn:.2f} g)")
         tp.info["roll_angle_rad"] = d * D2R
         tp.info["roll_start_s"] = f.at(a)
         tp.info["entry_load_factor"] = nz0
@@ -525,12 +545,13 @@ class Detector:
         nxt = np.flatnonzero(self.claimed[t180:hi] | (np.abs(f.bank[t180:hi]) >= th.bank_turn_deg)
                              & (np.arange(t180, hi) > e + f.k(1.0)))
         hi = t180 + int(nxt[0]) if nxt.size else hi
-        unl = np.flatnonzero((f.nz[t180:hi] <= 1.1) & (np.abs(f.bank[t180:hi]) <= 5.0))
+        unl = np.flatnonzero((f.nz[t180:hi] <= th.unload_nz)
+                             & (np.abs(f.bank[t180:hi]) <= th.unload_bank_deg))
         end = hi
         if unl.size:
             ku = t180 + int(unl[0])
             tp.marks.append((f.at(ku), "unloaded"))
-            reg = np.flatnonzero(f.v[t180:hi] >= v0 - KT)
+            reg = np.flatnonzero(f.v[t180:hi] >= v0 - th.speed_regained_mps)
             if reg.size:
                 kr = t180 + int(reg[0])
                 tp.marks.append((f.at(max(kr, ku)), "entry speed regained"))
@@ -538,10 +559,12 @@ class Detector:
             else:
                 tp.flags.append("speed not regained before the record or the next maneuver")
         else:
-            tp.flags.append("unload not reached (N_z <= 1.1 and |bank| <= 5 deg)")
+            tp.flags.append(f"unload not reached (N_z <= {th.unload_nz:g} and |bank| <= "
+                            f"{th.unload_bank_deg:g} deg)")
         dh = float(np.max(np.abs(f.alt[s:end] - f.alt[s])))
-        if dh > 200 * FT_M:
-            tp.flags.append(f"altitude not held: {dh / FT_M:.0f} ft from entry (> 200 ft)")
+        if dh > th.altitude_band_m:
+            tp.flags.append(f"altitude not held: {dh / FT_M:.0f} ft from entry "
+                            f"(> {th.altitude_band_m / FT_M:.0f} ft)")
         tp.info["heading_change_rad"] = float(dpsi.max()) * D2R
         self._claim(s, max(end, e), tp)
 
@@ -558,11 +581,12 @@ class Detector:
         tp = TestPoint("level_turn", 0.0, 0.0)
         tp.marks = [(f.at(a), "steady turn"), (f.at(b - 1), "end of steady turn")]
         nz = f.nz[a:b]
-        if float(np.ptp(nz)) > 0.5:
+        if float(np.ptp(nz)) > th.load_band_nz:
             tp.flags.append(f"N_z not steady: {nz.min():.2f}..{nz.max():.2f} g")
         dh = float(np.max(np.abs(f.alt[a:b] - f.alt[a])))
-        if dh > 200 * FT_M:
-            tp.flags.append(f"altitude not held: {dh / FT_M:.0f} ft (> 200 ft)")
+        if dh > th.altitude_band_m:
+            tp.flags.append(f"altitude not held: {dh / FT_M:.0f} ft "
+                            f"(> {th.altitude_band_m / FT_M:.0f} ft)")
         tp.info["heading_change_rad"] = float(abs(f.psi[b - 1] - f.psi[a])) * D2R
         self._claim(a, b, tp)
 

@@ -19,15 +19,11 @@ import numpy as np
 from agility_sim.units import FT_M as FT
 from agility_sim.units import KT_MPS as KT
 
+from agility_metrics.display import display
 from agility_metrics.jsonio import to_jsonable
 from agility_metrics.reduction import derive, detect, mapping
 from agility_metrics.reduction.reduce import InputResult, Reduction, TestPointResult
-from agility_metrics.reduction.tables import (
-    display,
-    metric_rows,
-    reduction_dict,
-    test_point_rows,
-)
+from agility_metrics.reduction.tables import metric_rows, reduction_dict, test_point_rows
 
 MAX_POINTS = 1500  #: per plotted series
 

@@ -4,28 +4,8 @@ from __future__ import annotations
 
 import math
 
-from agility_sim.units import DEG_RAD as DEG
-from agility_sim.units import FT_M as FT
-from agility_sim.units import KT_MPS as KT
-from agility_sim.units import PSF_PA
-
+from agility_metrics.display import display
 from agility_metrics.reduction.reduce import InputResult, Reduction, TestPointResult
-
-#: SI unit -> (display unit, divide the SI value by)
-_DISPLAY = {
-    "m*s": ("ft*s", FT), "m": ("ft", FT), "m/s": ("ft/s", FT), "m/s^2": ("ft/s^2", FT),
-    "m/s^3": ("ft/s^3", FT), "rad": ("deg", DEG), "rad/s": ("deg/s", DEG),
-    "rad/s^2": ("deg/s^2", DEG), "Pa": ("lb/ft^2", PSF_PA), "1/(m*s)": ("1/(ft*s)", 1 / FT),
-    "1/(m^2*s^2)": ("1/(ft*s)^2", 1 / FT**2), "s": ("s", 1.0), "-": ("-", 1.0),
-}
-
-
-def display(name: str, value: float, units: str) -> tuple[float, str]:
-    """A metric in the thesis's units (McAtee CAS rates in kt/s)."""
-    if "mcatee" in name and units == "m/s^2":
-        return value / KT, "kt/s"
-    unit, k = _DISPLAY.get(units, (units, 1.0))
-    return (value / k if math.isfinite(value) else math.nan), unit
 
 
 def metric_rows(red: Reduction) -> list[dict]:

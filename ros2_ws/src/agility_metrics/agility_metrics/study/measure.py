@@ -31,6 +31,8 @@ from collections.abc import Mapping
 
 import numpy as np
 
+from agility_metrics.metrics.registry import thesis_keys
+
 NAN = math.nan
 
 
@@ -45,19 +47,11 @@ def _from_result(r, source: str) -> dict:
     return _entry(r.value, r.units, r.valid, r.reason, source)
 
 
-#: combat_cycle result -> thesis row
-COMBAT_CYCLE_KEYS = {
-    "dt_m_s": "kalviste_dt", "v_over_vc": "kalviste_v_vc", "combat_cycle_time_s": "kalviste_cct",
-    "inverse_dt_per_m_s": "dorn_inv_dt", "energy_agility_m_s": "dorn_ea",
-    "a_lat_per_m2_s2": "dorn_alat",
-    # Mitchell's T_steer: the least time for a 180-deg level turn (the thesis's Ch. I)
-    "turn_time_s": "mitchell_t_steer",
-}
-PITCH_KEYS = {"pitch_agility_proxy_s": "pitch_agility_1s",
-              "pitch_agility_proxy_5s_s": "pitch_agility_5s"}
+#: result key -> thesis row, per maneuver (the metric registry's thesis_row column)
+COMBAT_CYCLE_KEYS = thesis_keys("combat_cycle")
+PITCH_KEYS = thesis_keys("vertical_loop")
 #: the flown reversal's TA (Table 30 uses the point model; these are kept for reference)
-SCISSORS_KEYS = {"torsional_agility_rad_s2": "eidetics_torsional_flown",
-                 "roll_time_90_s": "roll_time_90_flown"}
+SCISSORS_KEYS = thesis_keys("scissors")
 
 
 def maneuver_metrics(rec, aircraft) -> dict[str, dict]:
@@ -70,7 +64,7 @@ def maneuver_metrics(rec, aircraft) -> dict[str, dict]:
     got = compute_maneuver_metrics(name, h, rec.events, ctx)
     out: dict[str, dict] = {}
     src = f"maneuver_metrics.{name}"
-    keys = {"combat_cycle": COMBAT_CYCLE_KEYS, "scissors": SCISSORS_KEYS}.get(name, PITCH_KEYS)
+    keys = thesis_keys(name)
     for k, row in keys.items():
         if k in got:
             out[row] = _from_result(got[k], f"{src}:{k}")

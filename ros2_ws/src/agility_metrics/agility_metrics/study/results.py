@@ -13,31 +13,32 @@ from __future__ import annotations
 import math
 from collections.abc import Iterable
 
-from agility_sim.units import DEG_RAD, FT_M, KT_MPS
-
+from agility_metrics.display import unit_factor
 from agility_metrics.study.records import RunRecord
 from agility_metrics.study.settings import TRAJECTORIES
 from agility_metrics.study.thesis_tables import thesis_table
 
+#: the SI unit of each study row (and, where it is not the default, the thesis's unit)
+ROW_UNITS: dict[str, str | tuple[str, str]] = {
+    "herbst_axial": "m/s^3", "herbst_turn": "rad/s^2", "herbst_pitch": "rad/s^2",
+    "eidetics_torsional_inst": "rad/s^2", "eidetics_torsional_sust": "rad/s^2",
+    "eidetics_torsional": "rad/s^2", "eidetics_axial": "m/s^2", "eidetics_axial_eq3": "m/s^2",
+    "kalviste_dt": "m*s", "kalviste_v_vc": "-", "kalviste_cct": "s",
+    "dorn_inv_dt": "1/(m*s)", "dorn_ea": "m*s", "dorn_alat": "1/(m^2*s^2)",
+    "mcatee_turn_rate": "rad/s", "mcatee_bleed_rate": ("m/s^2", "kt/s"),
+    "mcatee_accel_rate": ("m/s^2", "kt/s"),
+    "classic_turn_rate_corner": "rad/s", "eidetics_torsional_corner": "rad/s^2",
+    "eidetics_torsional_max": "rad/s^2", "corner_mach": "-", "ta_max_mach": "-",
+    "pitch_rate_1s": "rad/s", "pitch_rate_5s": "rad/s",
+    "pitch_agility_1s": "s", "pitch_agility_5s": "s", "roll_time_90": "s",
+    "transition_time": "s", "mitchell_t_steer": "s", "mitchell_t_roll": "s",
+    # trajectory outputs
+    "distance": "m", "altitude": "m", "gamma": "rad", "mach": "-", "time": "s", "energy": "-",
+}
 #: SI value x factor = the thesis's unit (before a block's printed x 10^-n scale)
 TO_THESIS: dict[str, float] = {
-    "herbst_axial": 1 / FT_M, "herbst_turn": 1 / DEG_RAD, "herbst_pitch": 1 / DEG_RAD,
-    "eidetics_torsional_inst": 1 / DEG_RAD, "eidetics_torsional_sust": 1 / DEG_RAD,
-    "eidetics_torsional": 1 / DEG_RAD, "eidetics_axial": 1 / FT_M,
-    "eidetics_axial_eq3": 1 / FT_M,
-    "kalviste_dt": 1 / FT_M, "kalviste_v_vc": 1.0, "kalviste_cct": 1.0,
-    "dorn_inv_dt": FT_M, "dorn_ea": 1 / FT_M, "dorn_alat": FT_M**2,
-    "mcatee_turn_rate": 1 / DEG_RAD, "mcatee_bleed_rate": 1 / KT_MPS,
-    "mcatee_accel_rate": 1 / KT_MPS,
-    "classic_turn_rate_corner": 1 / DEG_RAD, "eidetics_torsional_corner": 1 / DEG_RAD,
-    "eidetics_torsional_max": 1 / DEG_RAD, "corner_mach": 1.0, "ta_max_mach": 1.0,
-    "pitch_rate_1s": 1 / DEG_RAD, "pitch_rate_5s": 1 / DEG_RAD,
-    "pitch_agility_1s": 1.0, "pitch_agility_5s": 1.0, "roll_time_90": 1.0,
-    "transition_time": 1.0, "mitchell_t_steer": 1.0, "mitchell_t_roll": 1.0,
-    # trajectory outputs
-    "distance": 1 / FT_M, "altitude": 1 / FT_M, "gamma": 1 / DEG_RAD, "mach": 1.0,
-    "time": 1.0, "energy": 1.0,
-}
+    row: (unit_factor(*u) if isinstance(u, tuple) else unit_factor(u))[0]
+    for row, u in ROW_UNITS.items()}
 TRAJECTORY_KEYS = ("distance", "mach", "gamma", "time", "altitude", "energy")
 
 Key = tuple[str, int, str, float]  #: (kind, trajectory, mode, level %)
