@@ -255,6 +255,7 @@ def test_combat_cycle_time_tables_14_to_16(cycles, mach):
     _check(cycles, mach, "combat_cycle_time_s", 2, 0.10)
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("mach", MACHS)
 def test_dt_tables_14_to_16(cycles, mach):
     _check(cycles, mach, "dt_m_s", 0, 0.10, 1 / FT)

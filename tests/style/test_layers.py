@@ -16,6 +16,7 @@ Every import counts, also one inside a function (those are kept for start-up tim
 from __future__ import annotations
 
 import ast
+import functools
 import subprocess
 import sys
 from pathlib import Path
@@ -57,6 +58,7 @@ def layer(name: str) -> int:
     return {"bag": 2, "reduction": 3, "study": 3, "envelope": 3, "sweep": 3}.get(sub, 1)
 
 
+@functools.cache
 def imports_of(name: str) -> list[tuple[str, int]]:
     """(imported module, line) for every import in the module, at any depth."""
     path = MODULES[name]
