@@ -6,7 +6,8 @@ Layers, lowest first (a module may import its own layer and the ones below it):
 0. core: ``agility_sim`` (the flight-dynamics core, units, events, channels, card);
 1. metric library: ``agility_metrics`` outside ``bag`` and the offline analysis;
 2. bag I/O: ``agility_metrics.bag``;
-3. offline analysis: ``agility_metrics.reduction``, ``.study``, ``.envelope``, ``.sweep``;
+3. offline analysis: ``agility_metrics.reduction``, ``.study``, ``.envelope``, ``.sweep``,
+   ``.compare``, ``.jsbsim_import``;
 4. graph: ``agility_graph`` (rclpy nodes, launcher) outside ``cli``;
 5. command line: ``agility_graph.cli``.
 
@@ -55,7 +56,8 @@ def layer(name: str) -> int:
     if name.startswith("agility_graph"):
         return 4
     sub = name.split(".")[1] if "." in name else ""
-    return {"bag": 2, "reduction": 3, "study": 3, "envelope": 3, "sweep": 3}.get(sub, 1)
+    return {"bag": 2, "reduction": 3, "study": 3, "envelope": 3, "sweep": 3, "compare": 3,
+            "jsbsim_import": 3}.get(sub, 1)
 
 
 @functools.cache

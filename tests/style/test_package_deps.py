@@ -21,6 +21,7 @@ KEYS = {
     "ambiance": "python3-ambiance-pip", "rosbags": "python3-rosbags-pip",
     "mcap": "python3-mcap-pip", "pyarrow": "python3-pyarrow-pip",
     "distributed": "python3-distributed-pip", "dask": "python3-dask-pip",
+    "jsbsim": "python3-jsbsim-pip",
     "backports": "python3-backports-zstd-pip", "compression": "python3-backports-zstd-pip",
     "ament_index_python": "ament_index_python", "rclpy": "rclpy", "launch": "launch",
     "launch_ros": "launch_ros", "agility_msgs": "agility_msgs", "std_msgs": "std_msgs",
