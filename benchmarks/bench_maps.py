@@ -2,8 +2,8 @@
 
 Flies the map once as one batch (the batch core) and once aircraft by aircraft, in the same
 run, at the envelope maps' integration step (MAP_DT_S, 0.02 s), and prints both times and
-their ratio, and the batch at the flights' 0.01 s for reference. Goals (issue 3): at least
-20x from batching and under 5 s for the batch on a 2-core machine. A benchmark, not a test.
+their ratio, and the batch at the flights' 0.01 s for reference. Goals: at least 20x
+from batching and under 5 s for the batch on a 2-core machine. A benchmark, not a test.
 
 The one-at-a-time pass takes minutes, so by default it flies an evenly spread sample of
 the grid and scales its mean time to 200 (printed as such); ``--full`` flies all 200.
@@ -11,11 +11,11 @@ Both passes reduce every run with compute_maneuver_metrics, and the sampled sing
 checked against their batch members (DT, V/V_c, CCT identical to 1e-9).
 
 This machine's speed drifts by tens of percent from minute to minute (shared cores), so the
-batch is timed as the best of ``--repeats`` passes. The JSBSim F-16 anchor of DESIGN.md
-(about 56,000 steps/s on this machine kind) is measured in the same run, and the batch's
-aircraft-steps per second of flying (each aircraft counted to its own end; the 0.02-s steps
-of the map against JSBSim's own steps, so a ratio of steps, not of simulated time) are given
-as a ratio to it.
+batch is timed as the best of ``--repeats`` passes. The JSBSim F-16 anchor (the project's
+reference rate: about 56,000 steps/s on this machine kind) is measured in the same run,
+and the batch's aircraft-steps per second of flying (each aircraft counted to its own end;
+the 0.02-s steps of the map against JSBSim's own steps, so a ratio of steps, not of
+simulated time) are given as a ratio to it.
 
 Run: ``tools/env.sh python benchmarks/bench_maps.py [--full] [--sample N] [--repeats N]``.
 """
@@ -37,7 +37,7 @@ from bench_core import bench_jsbsim
 MACHS = np.linspace(0.3, 0.9, 25)
 ALTS_FT = np.linspace(0.0, 35000.0, 8)
 KEYS = ("dt_m_s", "v_over_vc", "combat_cycle_time_s")
-ANCHOR_JSBSIM_STEPS_S = 56_000.0  #: DESIGN.md's JSBSim F-16 rate on this machine kind
+ANCHOR_JSBSIM_STEPS_S = 56_000.0  #: the reference JSBSim F-16 rate on this machine kind
 
 
 def reduce(ac, man, h) -> tuple[float, ...]:
@@ -104,7 +104,7 @@ def main() -> int:
         rate = flown / t_fly
         speed = jsb / ANCHOR_JSBSIM_STEPS_S
         print(f"anchor:        JSBSim F-16 {jsb:,.0f} steps/s ({speed:.2f} x "
-              f"DESIGN.md's {ANCHOR_JSBSIM_STEPS_S:,.0f}); the batch flies {rate:,.0f} "
+              f"the reference {ANCHOR_JSBSIM_STEPS_S:,.0f}); the batch flies {rate:,.0f} "
               f"aircraft-steps/s = {rate / jsb:.2f} x JSBSim")
     print(f"at dt 0.01 s:  {t_fine:7.2f} s batched; DT, V/Vc, CCT differ from the "
           f"{MAP_DT_S} s map by {100 * dev:.2f} % at most")

@@ -11,7 +11,7 @@ Measures, in one run on this machine:
   minus the headless single-run time of the same runs;
 * ``correlate`` over the recorded bags (read, reduce, fit, tables, charts, report).
 
-Steps per second through the graph are compared with DESIGN.md's lockstep ceiling (an
+Steps per second through the graph are compared with the lockstep ceiling (an
 rclpy round trip of about 630 us, i.e. about 1,600 steps/s), which is quoted, not
 re-measured here. A benchmark, not a test; other load on the machine lowers every number.
 
@@ -36,7 +36,7 @@ from agility_metrics.study.reduce import load_results
 from agility_metrics.study.report import build_report
 from agility_sim.aircraft import load_aircraft
 
-ROUND_TRIP_CEILING_STEPS_S = 1600.0  #: DESIGN.md anchor (rclpy round trip ~630 us)
+ROUND_TRIP_CEILING_STEPS_S = 1600.0  #: lockstep ceiling (one rclpy round trip ~630 us)
 
 
 def _timed(fn, *a, **kw):
@@ -107,7 +107,7 @@ def main() -> int:
                   f"{t_graph * scale:7.0f} s with {args.jobs} jobs; "
                   f"x{t_graph * scale / t_bags:.0f} the headless study")
             sps = steps / max(1e-9, sum(o.wall_s for o in ok))
-            print(f"graph steps/s per run: {sps:6.0f} (DESIGN.md lockstep ceiling "
+            print(f"graph steps/s per run: {sps:6.0f} (lockstep ceiling "
                   f"~{ROUND_TRIP_CEILING_STEPS_S:.0f}: {sps / ROUND_TRIP_CEILING_STEPS_S:.2f}; "
                   "includes process start-up and discovery)")
             for o in bad:

@@ -1,11 +1,12 @@
-"""The command-line contract of issue 2 (items 4 and 5), through ``./agility`` itself.
+"""The command-line contract, through ``./agility`` itself.
 
 * Bad input: exit code 2, exactly one line on stderr that names the file / field /
   parameter and the allowed range, no traceback, nothing on stdout.
 * ``--help`` of the program and of every subcommand exits 0.
 * ``fly --json`` keys and trajectory outputs; ``fly --csv`` columns, one row per step.
 
-Each kind of bad input that issue 2 lists has a subprocess test; further variants of a kind
+Each kind of bad input (a bad aircraft file, a bad maneuver or parameter, a condition
+outside the envelope) has a subprocess test; further variants of a kind
 run in-process through ``agility_graph.cli.main.main`` (the same code, without the
 start-up cost of a process). The subprocesses of a group run concurrently.
 """
@@ -113,7 +114,7 @@ AIRCRAFT_CASES = {
 }
 
 
-#: the kinds issue 2 lists, each checked through a subprocess
+#: the kinds of bad aircraft file, each checked through a subprocess
 AIRCRAFT_SUBPROCESS = ("missing_field", "wrong_type", "non_monotonic_axis", "negative_area",
                        "nan_table")
 
@@ -219,7 +220,7 @@ BAD_INPUT = {
 }
 
 
-#: the kinds issue 2 lists, each checked through a subprocess
+#: the kinds of bad command line, each checked through a subprocess
 BAD_SUBPROCESS = ("unknown_maneuver", "unknown_parameter", "parameter_out_of_range",
                   "set_syntax", "fly_mach_high", "fly_alt_high", "point_mach_high",
                   "point_alt_high")

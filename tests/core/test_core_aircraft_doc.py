@@ -16,6 +16,7 @@ from agility_sim.aircraft import (
 )
 from agility_sim.maneuvers import build_maneuver, fly
 from agility_sim.units import TO_SI, UNIT_KINDS
+from conftest import ROOT
 
 README = (BUNDLED_DIR / "README.md").read_text()
 
@@ -45,7 +46,7 @@ def test_every_field_and_unit_is_documented():
         assert f"| {kind} |" in README, kind
 
 
-def test_f99a_note_exists_beside_the_file():
-    note = (BUNDLED_DIR / "f99a.md").read_text()
+def test_f99a_note_exists_in_the_docs():
+    note = (ROOT / "docs" / "f99a.md").read_text()
     for key in ("n_max", "C_Lmax", "McAtee", "Tables 20-22", "Table 13", "T sin α", "[R]"):
         assert key in note, key

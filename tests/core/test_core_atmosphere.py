@@ -1,8 +1,8 @@
 """The atmosphere against hand-copied US Standard Atmosphere 1976 table values, and the
-calibrated airspeed against its definition and METRICS.md §0.
+calibrated airspeed against its definition and docs/metrics.md §0.
 
 The 1976 values (geometric altitude) are the printed table's: T to 0.001 K, p and rho to
-five significant digits, a to 0.01 m/s. The 10,000 ft values are METRICS.md §0's, in
+five significant digits, a to 0.01 m/s. The 10,000 ft values are docs/metrics.md §0's, in
 English units, converted here with their own factors (not the code's).
 """
 
@@ -24,7 +24,7 @@ TABLE_1976 = {
     20000.0: (216.650, 5529.3, 0.088910, 295.07),
 }
 
-# 10,000 ft, METRICS.md §0: T 268.34 K, p 1455.3 lb/ft^2, rho 0.0017553 slug/ft^3,
+# 10,000 ft, docs/metrics.md §0: T 268.34 K, p 1455.3 lb/ft^2, rho 0.0017553 slug/ft^3,
 # a 1077.4 ft/s. Conversions: 1 lbf/ft^2 = 47.880259 Pa, 1 slug/ft^3 = 515.37882 kg/m^3.
 # These four digits are those of *geopotential* 10,000 ft (geometric 3049.46 m,
 # r0 = 6,356,766 m); at geometric 3048 m, where the core flies "10,000 ft", p and rho are
@@ -108,7 +108,7 @@ def test_cas_equals_tas_at_sea_level(mach):
 
 @pytest.mark.parametrize("mach, kcas", [(0.2728, 150.1), (0.4, 220.8), (0.8, 448.6)])
 def test_cas_at_10000_ft(mach, kcas):
-    """METRICS.md §0: M 0.2728 = 150.1 KCAS, 0.4 = 220.8 KCAS, 0.8 = 448.6 KCAS."""
+    """docs/metrics.md §0: M 0.2728 = 150.1 KCAS, 0.4 = 220.8 KCAS, 0.8 = 448.6 KCAS."""
     p = atmosphere(ALT_10K_M).pressure_pa
     assert calibrated_airspeed(mach, p) / KT == pytest.approx(kcas, abs=0.06)
 

@@ -1,4 +1,4 @@
-"""The F-99A hits the thesis's targets at 10,000 ft and 20,000 lb (issue 2; METRICS.md §9).
+"""The F-99A hits the thesis's targets at 10,000 ft and 20,000 lb (docs/f99a.md).
 
 Targets (Fox 1991): instantaneous turn rates 9.546 / 16.20 / 21.325 deg/s at M 0.2728 /
 0.4 / 0.8 (Tables 20-22) within 1 %; the corner at M 0.6395 with 26.65 deg/s (Table 13)
@@ -27,7 +27,7 @@ AGILITY = pathlib.Path(__file__).resolve().parents[2] / "agility"
 ALT_M = 10000.0 * FT
 
 # Mach: (ITR deg/s, 1-g acceleration KCAS/s, max-g bleed KCAS/s, n available,
-#        (dV_CAS/dV_TAS)_h from METRICS.md §6)
+#        (dV_CAS/dV_TAS)_h from docs/metrics.md §6)
 TARGETS = {
     0.2728: (9.546, 19.59, 14.09, 1.821, 0.8667),
     0.4: (16.20, 20.91, 1.186, 3.917, 0.8746),
@@ -123,7 +123,7 @@ def test_targets_cli(mach):
     assert d["cas_rate_max_g_mps2"] / KT == pytest.approx(bleed, abs=_mcatee_tol(bleed))
     assert d["corner_mach"] == pytest.approx(CORNER_MACH, rel=0.01)
     assert d["turn_rate_sustained_rad_s"] <= d["turn_rate_instantaneous_rad_s"] + 1e-12
-    # P_s (1 g) = V dV/dt / g, with dV/dt from the CAS rate and METRICS.md's dV_CAS/dV
+    # P_s (1 g) = V dV/dt / g, with dV/dt from the CAS rate and docs/metrics.md §6's dV_CAS/dV
     v = mach * 1077.4 * FT
     dv_dt = d["cas_rate_1g_mps2"] / dcas_dtas
     assert d["specific_excess_power_mps"] == pytest.approx(v * dv_dt / G0_MPS2, rel=1e-3)

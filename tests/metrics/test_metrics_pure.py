@@ -129,7 +129,7 @@ def test_herbst_level_turn_closed_form():
     gd = G * (n - 1.0) / v
     pitch = herbst.herbst_pitch(v, w, n * w, n * w_dot, 0.0, 0.0, w_dot, v_dot, 0.0, gd)
     assert pitch == pytest.approx(-gd * v_dot / v, rel=1e-12)
-    # METRICS.md §2, M 0.2728: 27.44 ft/s^2 and 9.546 deg/s give -0.891 deg/s^2
+    # docs/metrics.md §2, M 0.2728: 27.44 ft/s^2 and 9.546 deg/s give -0.891 deg/s^2
     v_ft = 293.9 * FT
     assert -9.546 * DEG * 27.44 * FT / v_ft / DEG == pytest.approx(-0.8906, rel=2e-3)
     # axial: no force change, level, no fuel -> V'' = 0; fuel only -> -(W'/W) V'
@@ -163,7 +163,7 @@ def test_dt_of_a_circular_turn():
     assert pas.diameter_m == pytest.approx(2 * 750.0, rel=1e-6)
     assert pas.dt_m_s == pytest.approx(2 * math.pi * 750.0 / 0.2, rel=1e-6)
     assert math.isnan(kalviste.point_and_shoot(t, north, east, psi, 2 * math.pi + 5).dt_m_s)
-    # METRICS.md §4.1: DT/T = 28,001/11.5 = 2,435 ft
+    # docs/metrics.md §4.1: DT/T = 28,001/11.5 = 2,435 ft
     assert 28001.0 / 11.5 == pytest.approx(2435.0, abs=1.0)
 
 
@@ -238,7 +238,7 @@ def test_eidetics_formulas_against_the_thesis_tables():
 
 
 def test_mcatee_cas_rate_hand_worked():
-    """METRICS.md §6: 27.44 ft/s^2 TAS with dV_CAS/dV 0.8667 is 14.09 KCAS/s."""
+    """docs/metrics.md §6: 27.44 ft/s^2 TAS with dV_CAS/dV 0.8667 is 14.09 KCAS/s."""
     rate = mcatee.cas_rate(27.44 * FT, 0.8667)
     assert float(rate) / KT == pytest.approx(14.09, abs=0.01)
     assert float(mcatee.turn_rate_rad_s(1.82, 293.9 * FT)) / DEG == pytest.approx(9.55, abs=0.02)

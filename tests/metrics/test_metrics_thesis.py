@@ -1,6 +1,6 @@
 """The thesis's metric targets on the F-99A (10,000 ft, 20,000 lb; Fox 1991 App. B).
 
-Targets (issue 3): Herbst Tables 7-9 within 2 %; Eidetics Tables 10-12 within 5 %, Table 30
+Targets: Herbst Tables 7-9 within 2 %; Eidetics Tables 10-12 within 5 %, Table 30
 and Table 32 exactly (at the table's precision); Kalviste Tables 14-16 within 10 %; Dorn
 Tables 17-19 within 15 %. Where the consistent model cannot reach a table, the test is an
 ``xfail(strict=True)`` that names the reason, so that it flags if the gap ever closes.
@@ -138,7 +138,7 @@ def test_table_30_exactly(f99a):
 
 
 def test_roll_capture_model_fig_19(f99a):
-    """The Fig. 19 capture times implied by Tables 10-13 (METRICS.md §3.1)."""
+    """The Fig. 19 capture times implied by Tables 10-13 (docs/metrics.md §3.1)."""
     for n, t in ((1.82, 3.84), (3.92, 4.59), (8.68, 6.35), (10.0, 6.80)):
         assert float(roll_capture_time_s(f99a, n, 0.5)) == pytest.approx(t, abs=0.01)
 

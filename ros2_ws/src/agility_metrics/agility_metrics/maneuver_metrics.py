@@ -5,7 +5,7 @@ live metric nodes and the offline bag reduction call. It is a pure, deterministi
 function of its inputs: the time history (``agility_sim.sim.Outputs`` field names, SI),
 the optional maneuver-script events (used only as hints for where to search) and a
 :class:`MetricContext`, which carries the few model-derived constants (corner speed at
-the entry condition, T/W, W/S) and every tolerance of METRICS.md, so that the metric core
+the entry condition, T/W, W/S) and every tolerance of docs/metrics.md, so that the metric core
 needs no simulator. :func:`metric_context` builds the context from an aircraft model.
 
 Which metrics each maneuver yields (keys are unit-suffixed; values SI):
@@ -57,7 +57,7 @@ __all__ = ["MetricContext", "MetricResult", "compute_maneuver_metrics", "herbst_
 
 @dataclass(frozen=True)
 class MetricContext:
-    """Model-derived constants and the detection tolerances (defaults: METRICS.md)."""
+    """Model-derived constants and the detection tolerances (defaults: docs/metrics.md)."""
 
     corner_speed_mps: float = NAN  #: V_c at the entry altitude and weight
     corner_mach: float = NAN

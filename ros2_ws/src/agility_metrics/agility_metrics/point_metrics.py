@@ -11,7 +11,7 @@ g sqrt(n^2 - 1)/V; the available n is the thesis's n_i = min(n_max, C_Lmax q S /
   lets W fall at the model's fuel flow). The force rates are central differences of the
   model along the path (V moving at V'), fed to the same pure equations as the
   time-history version. With N_z held, psi'' = -psi' V'/V and gamma'' = -gamma' V'/V
-  exactly (METRICS.md §2); V'' = (d(T cos a - D)/dV)_n V' (g/W) carries the Mach slopes of
+  exactly (docs/metrics.md §2); V'' = (d(T cos a - D)/dV)_n V' (g/W) carries the Mach slopes of
   the thrust and drag tables.
 * Eidetics torsional agility TA = psi'/dt_c90 with one of two explicit roll models:
   ``"capture_table"`` (the aircraft's roll-capture-time table, the thesis's Fig. 19; it

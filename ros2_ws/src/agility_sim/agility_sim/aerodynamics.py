@@ -11,8 +11,8 @@ C_L = L/(q S) (``induced_drag_basis: lift``, the physical default) or the normal
 coefficient C_N = N/(q S) (``normal_force``: the thrust's normal component costs induced
 drag as if it were lift). The F-99A uses ``normal_force``: it is the reading of the
 thesis's trajectory code under which its maximum-g turns both pull about 0.7 g more than
-q S C_Lmax / W (METRICS.md §4.1, §9 item 9) *and* decelerate faster than the point bleed
-rates of Tables 20-22 (see f99a.md).
+q S C_Lmax / W (docs/metrics.md §4.1; docs/f99a.md) *and* decelerate faster than the point bleed
+rates of Tables 20-22.
 
 Point performance (agility_metrics.point) is stated in the total normal load factor N/W:
 :func:`trim_normal` solves the lift that, with T sin(alpha), gives it.

@@ -62,7 +62,7 @@ def _traj(dist_key, dist_ft, second_key, second, t_s, h_ft, e_ratio, table, mid=
             Ref(e_key, e_ratio, "-", table))
 
 
-#: The standard card. Thesis values: METRICS.md §9 (Tables 14-19), Tables 26-30 and 32,
+#: The standard card. Thesis values: Tables 14-19, Tables 26-30 and 32,
 #: taken where the thesis flew the same settings (library defaults: 10 g/s onset, 80 deg/s
 #: roll, 4 s spool, -2 g/s unload; the combat cycles without control-rate limits, as the
 #: thesis's Kalviste runs: study.settings.KALVISTE_CONTROLS).

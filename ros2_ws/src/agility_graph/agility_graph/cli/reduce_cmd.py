@@ -37,7 +37,7 @@ def register(sub) -> None:
     p.add_argument("--smooth-window", type=float, default=0.5, metavar="S",
                    help="Savitzky-Golay window [s] (default 0.5)")
     p.add_argument("--min-rate", type=float, default=19.5, metavar="HZ",
-                   help="lowest acceptable sample rate [Hz] (default 19.5; METRICS.md: 20)")
+                   help="lowest acceptable sample rate [Hz] (default 19.5: 20 Hz, with jitter)")
     p.set_defaults(func=run)
 
 

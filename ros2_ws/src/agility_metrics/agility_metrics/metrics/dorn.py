@@ -1,4 +1,4 @@
-"""Dorn energy agility EA and large-amplitude task agility A_LAT (METRICS.md §5).
+"""Dorn energy agility EA and large-amplitude task agility A_LAT (docs/metrics.md §5).
 
 EA = integral from t0 to t_k/r of (h_e(t0) - h_e(t)) dt [m s]: the energy-height deficit,
 integrated until the task is complete and h_e is back to its initial value (within a

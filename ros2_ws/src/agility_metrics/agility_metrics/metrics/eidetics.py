@@ -1,6 +1,6 @@
 """Eidetics (Skow) small-amplitude metrics: torsional, axial and pitch agility.
 
-METRICS.md §3. The formulas (any shape) and their measurement on time histories with
+docs/metrics.md §3. The formulas (any shape) and their measurement on time histories with
 configurable start/stop triggers and capture tolerances. Pure numpy, SI.
 
     TA = psi' / dt_c90          [rad/s^2]  turn rate over the loaded 90-deg roll-and-stop time
@@ -67,7 +67,7 @@ def loaded_roll(h: Mapping[str, np.ndarray], roll_angle_rad: float = 90.0 * DEG,
                 still_rate_rad_s: float = 5.0 * DEG, hold_s: float = 0.5,
                 load_factor_tolerance: float = 0.5, turn_rate_window_s: float = 0.5,
                 search_from_s: float = -math.inf) -> LoadedRoll:
-    """TA from a time history with a loaded roll of ``roll_angle_rad`` (METRICS.md §3.1).
+    """TA from a time history with a loaded roll of ``roll_angle_rad`` (docs/metrics.md §3.1).
 
     Start: |p| first exceeds ``start_rate_rad_s`` (interpolated), searching from
     ``search_from_s``. Target bank: the bank at the start plus the roll angle in the
@@ -352,7 +352,7 @@ def pitch_capture(h: Mapping[str, np.ndarray], pitch_change_rad: float = 30.0 * 
                   hold_s: float = 1.0, proxy_angle_rad: float = 30.0 * DEG,
                   search_from_s: float = -math.inf,
                   reference_time_s: float = -math.inf) -> PitchCapture:
-    """PA from a time history (METRICS.md §3.3) and the thesis's proxy.
+    """PA from a time history (docs/metrics.md §3.3) and the thesis's proxy.
 
     Start: q departs from q_trim by ``start_rate_rad_s`` toward the change (see
     :func:`pitch_start`). Target: the reference attitude plus the change, the reference

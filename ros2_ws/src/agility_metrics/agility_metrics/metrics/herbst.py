@@ -1,4 +1,4 @@
-"""Herbst instantaneous agility: the thesis's eqs. 11-13 (METRICS.md §2), SI, any shape.
+"""Herbst instantaneous agility: the thesis's eqs. 11-13 (docs/metrics.md §2), SI, any shape.
 
 The three are the time derivatives of the wind-axis point-mass equations
 

@@ -1,6 +1,6 @@
 """Kalviste/Tamrat large-amplitude metrics: DT, V/V_c with the two-turn criterion, CCT.
 
-METRICS.md §4. From a time history of a maximum-performance level turn (and the unload
+docs/metrics.md §4. From a time history of a maximum-performance level turn (and the unload
 and acceleration that follow, for CCT). Pure numpy, SI.
 """
 
@@ -67,7 +67,7 @@ def radial_point_and_shoot(t, north_m, east_m, start: int = 0, end: int = -1) ->
 
 
 class RelativeEnergy(NamedTuple):
-    """V/V_c through the turn (METRICS.md §4.2)."""
+    """V/V_c through the turn (docs/metrics.md §4.2)."""
 
     at_end: float  #: V/V_c at the full heading change (180 deg by default)
     at_half: float  #: V/V_c at half of it (90 deg)
@@ -116,7 +116,7 @@ def combat_cycle_time(h: Mapping[str, np.ndarray], change_rad: float = math.pi,
                       unload_load_factor: float = 1.1, unload_bank_rad: float = math.radians(5),
                       speed_tolerance_mps: float = KT_MPS,
                       start: int = 0) -> CombatCycle:
-    """CCT = t_turn + t_unload + t_accel (METRICS.md §4.3).
+    """CCT = t_turn + t_unload + t_accel (docs/metrics.md §4.3).
 
     Turn as in DT; the unload is complete at the first sample after it with N_z <= 1.1
     and |phi| <= 5 deg; the acceleration when V >= V0 - 1 kt (interpolated), or at once

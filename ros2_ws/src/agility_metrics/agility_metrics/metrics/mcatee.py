@@ -1,4 +1,4 @@
-"""McAtee dynamic-speed-turn quantities (METRICS.md §6), pure and any shape.
+"""McAtee dynamic-speed-turn quantities (docs/metrics.md §6), pure and any shape.
 
 Turn rate at the maximum available load factor, the max-g bleed rate and the 1-g
 acceleration, as rates of calibrated airspeed (positive = gaining speed):

@@ -2,7 +2,8 @@
 
 ROS-free (no rclpy). The pipeline, module by module:
 
-- :mod:`channel_map`, :mod:`units`, :mod:`channels` - where the inputs are and their units;
+- :mod:`channel_map`, :mod:`units` (and the channel schema, :mod:`agility_sim.channels`) -
+  where the inputs are and their units;
 - :mod:`bag_reader` (+ :mod:`mcap_scan`, :mod:`cdr`) and :mod:`csv_reader` - tolerant readers;
 - :mod:`extract`, :mod:`timeseries` - SI samples, cleaned and on one grid, with gaps;
 - :mod:`derive` - the documented smoother and the derivation of missing channels;

@@ -8,7 +8,7 @@ phase hint where the metric searches (the roll of a loaded roll, the pull of a p
 capture), and the test-card targets, taken as the captured change rounded to 5 deg.
 
 Data flags then invalidate the metrics they touch: a data gap inside a metric's window,
-or a sample rate below ``min_rate_hz`` (METRICS.md: >= 20 Hz).
+or a sample rate below ``min_rate_hz`` (docs/metrics.md §0: >= 20 Hz).
 """
 
 from __future__ import annotations

@@ -58,7 +58,7 @@ class ReduceOptions:
     aircraft: str | None = None  #: overrides the map's aircraft; default f99a
     conditioning: Conditioning = Conditioning()
     thresholds: Thresholds = Thresholds()
-    min_rate_hz: float = 19.5  #: METRICS.md asks >= 20 Hz; a little jitter is allowed
+    min_rate_hz: float = 19.5  #: docs/metrics.md §0 asks >= 20 Hz; a little jitter is allowed
     keep_history: bool = True  #: keep the conditioned histories (plots)
 
 

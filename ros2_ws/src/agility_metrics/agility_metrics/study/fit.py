@@ -2,7 +2,7 @@
 
 For a variation x_i (% change of the design parameter or control rate) and a response
 y_i = 100 (v_i / v_0 - 1) (% change from the baseline value v_0), the thesis fits
-y = a x through the origin [T Ch. III, METRICS.md §8]:
+y = a x through the origin [T Ch. III, docs/metrics.md §8]:
 
     a = 1/2 (x^T x)^-1 (x^T y + y^T x) = x.y / x.x
 

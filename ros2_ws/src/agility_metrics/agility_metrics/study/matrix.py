@@ -1,7 +1,7 @@
 """The thesis's variation matrix as run specifications.
 
 Design variations (Tables 3-5, 7-25): ΔT/W and ΔW/S of -10, -5, 0, +5, +10 % in four modes,
-mapped onto the maneuver library's common overrides [METRICS.md §8]:
+mapped onto the maneuver library's common overrides [docs/metrics.md §8]:
 
 ==================  =========================================================
 ``tw_w_fixed``      thrust_scale = 1 + d

@@ -38,7 +38,7 @@ chosen here is how each trajectory is flown, per table, from the thesis's own nu
   24's baseline (grid 60-88 deg: 3,604 ft -0.2 %, 10.33 s -0.7 %; see
   :func:`calibrate_scissors`). Mach, altitude and energy are not fitted and agree too
   (M 0.3452 vs 0.3374, 10,246 vs 10,224 ft, E 0.9616 vs 0.9525), since the F-99A's polar
-  is on the normal-force coefficient (f99a.md).
+  is on the normal-force coefficient (docs/f99a.md).
 """
 
 from __future__ import annotations
