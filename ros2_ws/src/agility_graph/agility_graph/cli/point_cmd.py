@@ -73,7 +73,11 @@ def run(args) -> int:
          f"{deg(d['torsional_agility_rate_limit_rad_s2']):.2f} deg/s^2"),
         ("axial agility", f"{d['axial_agility_mps2'] / FT_M:.1f} ft/s^2 (Delta P_s "
                           f"{d['axial_agility_delta_ps_mps'] / FT_M:.1f} ft/s over "
-                          f"{d['axial_agility_transition_time_s']:.2f} s)"),
+                          f"{d['axial_agility_transition_time_s']:.2f} s at a point)"),
+        ("axial agility (Eq. 3 time)", f"{d['axial_agility_eq3_mps2'] / FT_M:.1f} ft/s^2 (over "
+                                       f"{d['axial_agility_eq3_transition_time_s']:.2f} s, "
+                                       "max of spool and speed brake)"),
+        ("Mitchell T_roll", f"{d['mitchell_t_roll_s']:.3f} s (90 deg over the roll-rate limit)"),
     ]
     width = max(len(r[0]) for r in rows)
     for k, v in rows:
