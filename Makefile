@@ -36,6 +36,8 @@ $(STAMPS)/workspace: $(STAMPS)/venv $(WS_INPUTS)
 		$(CURDIR)/$(VENV)/bin/colcon --log-level error build --symlink-install \
 		--event-handlers console_direct- status- \
 		--cmake-args -DPython3_EXECUTABLE=$(CURDIR)/$(VENV)/bin/python -DBUILD_TESTING=OFF
+	@# compile the core's kernels into their on-disk cache once, here, not in every command
+	tools/env.sh python -m agility_sim.warmup
 	@touch $@
 
 demo: setup  ## fly the standard card on the F-99A and print the metrics

@@ -11,9 +11,12 @@ Measures, in one run on this machine:
 * JSBSim's F-16 (the ``jsbsim`` wheel), trimmed at M 0.6 and 10,000 ft and stepped from
   Python with ``run()``;
 
-and prints the ratio of the 10,000-aircraft batch to JSBSim (the goal is >= 100).
+and prints every rate as a ratio to JSBSim (the batch's goal is >= 100). ``--goals`` adds
+the combat-cycle map at dt 0.01 s and the thesis's full study flown headless, and prints
+each goal of the compiled core with its ratio to JSBSim measured in the same run.
 
-Run: ``make bench`` or ``tools/env.sh python benchmarks/bench_core.py [--quick] [--profile]``.
+Run: ``make bench`` or ``tools/env.sh python benchmarks/bench_core.py [--quick] [--goals]
+[--profile]``.
 Timings take the best of a few repeats; other load on the machine lowers every number.
 """
 
@@ -148,11 +151,83 @@ def profile_batch(n: int, steps: int) -> str:
     return out.getvalue()
 
 
+def bench_map(dt_s: float) -> tuple[float, float, int]:
+    """The 25-Mach x 8-altitude combat-cycle map (200 aircraft, one batch) at ``dt_s``:
+    (flying time [s], flying plus every run's DT / V/V_c / CCT [s], aircraft-steps)."""
+    from agility_metrics.maneuver_metrics import compute_maneuver_metrics, metric_context
+
+    ac = load_aircraft("f99a")
+    man = build_maneuver("combat_cycle", {"max_time_s": 60.0})
+    mm, aa = np.meshgrid(np.linspace(0.3, 0.9, 25), np.linspace(0.0, 35000.0, 8))
+    t0 = time.perf_counter()
+    run = fly(man, ac, dt_s, mach=mm.ravel(), altitude_ft=aa.ravel())
+    t_fly = time.perf_counter() - t0
+    for i in range(mm.size):
+        h = run.single(i)
+        compute_maneuver_metrics(man.name, h, None, metric_context(ac, man.name, h, man.params))
+    return t_fly, time.perf_counter() - t0, int(np.sum(run.end_step))
+
+
+def bench_study(jobs: int) -> float:
+    """Wall time of the thesis's full matrix flown headless, measured and recorded to bags
+    (the ``study`` command's flying part) with ``jobs`` processes [s]."""
+    import shutil
+    import tempfile
+    from pathlib import Path
+
+    from agility_metrics.study.driver import run_matrix
+    from agility_metrics.study.matrix import build_matrix
+
+    work = Path(tempfile.mkdtemp(prefix="bench-core-study-"))
+    try:
+        t0 = time.perf_counter()
+        out = run_matrix(build_matrix(), work / "bags", jobs=jobs)
+        elapsed = time.perf_counter() - t0
+    finally:
+        shutil.rmtree(work, ignore_errors=True)
+    bad = [o for o in out if o.status != "completed"]
+    if bad:
+        print(f"warning: {len(bad)} study runs did not complete", file=sys.stderr)
+    return elapsed
+
+
+def goals(jsb: float, step1: float, fly1: float, batch: float, reps: int, jobs: int) -> None:
+    """The compiled core's goals, each as a ratio to JSBSim measured in this run."""
+    t_map, t_map_metrics, map_steps = min(bench_map(0.01) for _ in range(reps))
+    t_study = bench_study(jobs)
+    t_jsb_100k = 100_000 / jsb
+    rows = [
+        ("Simulation.step, 1 aircraft", f"{step1:,.0f} steps/s", step1 / jsb, ">= 2 x JSBSim",
+         step1 / jsb >= 2.0),
+        ("fly(combat_cycle), 1 aircraft", f"{fly1:,.0f} steps/s", fly1 / jsb, ">= 1 x JSBSim",
+         fly1 / jsb >= 1.0),
+        ("batch of 10,000", f"{batch:,.0f} aircraft-steps/s", batch / jsb, ">= 100 x JSBSim",
+         batch / jsb >= 100.0),
+        ("200-cycle map, dt 0.01 s (flying)", f"{t_map:.2f} s",
+         (map_steps / t_map) / jsb, "< 0.5 s", t_map < 0.5),
+        ("  the same with every run's metrics", f"{t_map_metrics:.2f} s",
+         (map_steps / t_map_metrics) / jsb, "", None),
+        (f"thesis study headless, bags, {jobs} jobs", f"{t_study:.1f} s",
+         t_study / t_jsb_100k, "<= 10 x 100k JSBSim steps", t_study <= 10 * t_jsb_100k),
+    ]
+    print(f"\ngoals (JSBSim F-16 {jsb:,.0f} steps/s in this run; 100k steps "
+          f"{t_jsb_100k:.2f} s). The map's ratio is its aircraft-steps/s to JSBSim's steps/s; "
+          "the study's is its time over 100k JSBSim steps.")
+    w = max(len(r[0]) for r in rows) + 2
+    for name, value, ratio, goal, met in rows:
+        verdict = "" if met is None else ("met" if met else "NOT met")
+        print(f"{name:<{w}}{value:>26}{ratio:>9.2f} x   {goal:<28}{verdict}")
+
+
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--quick", action="store_true", help="fewer steps and repeats")
     ap.add_argument("--profile", action="store_true",
                     help="also print a cProfile of the 10,000-aircraft batch")
+    ap.add_argument("--goals", action="store_true",
+                    help="also the map at dt 0.01 s and the thesis study (minutes): every "
+                         "goal of the compiled core as a ratio to JSBSim")
+    ap.add_argument("--jobs", type=int, default=1, help="study processes for --goals")
     args = ap.parse_args(argv)
     reps = 2 if args.quick else 3
     scale = 0.25 if args.quick else 1.0
@@ -182,6 +257,8 @@ def main(argv: list[str] | None = None) -> int:
     ratio = rows[2][1] / jsb
     verdict = "meets" if ratio >= GOAL_RATIO else "does not meet"
     print(f"batch 10,000 / JSBSim = {ratio:.1f}x: {verdict} the goal of {GOAL_RATIO:.0f}x")
+    if args.goals:
+        goals(jsb, rows[0][1], rows[3][1], rows[2][1], reps, args.jobs)
     if args.profile:
         print(profile_batch(10_000, 20))
     return 0

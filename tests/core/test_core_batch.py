@@ -1,13 +1,10 @@
 """A batch of N aircraft equals N single runs, to 1e-12, in every history channel.
 
-Also a crafted maneuver whose aircraft change segments at different times (one ends a
-segment in the same step as another ends the next; hold timers run while others are still
-in an earlier segment): the batch must not couple them.
+Also a crafted maneuver whose aircraft change segments at different times (hold timers
+run while others are still in an earlier segment): the batch must not couple them.
 """
 
 from __future__ import annotations
-
-from dataclasses import dataclass
 
 import numpy as np
 import pytest
@@ -57,21 +54,12 @@ def test_combat_cycle_batch_equals_single_runs(f99a):
         _assert_same(batch, i, fly(man, f99a, mach=float(m), altitude_ft=float(h)))
 
 
-@dataclass(frozen=True)
-class AfterMachSeconds(L.Condition):
-    """Fires ``seconds_per_mach`` x (entry Mach) seconds into the segment."""
-
-    seconds_per_mach: float
-
-    def __call__(self, out, ctx):
-        elapsed = out.time_s - ctx.segment_start.time_s
-        return elapsed >= self.seconds_per_mach * ctx.start.mach - 1e-9
-
-
-def _crafted(seconds_per_mach):
-    wings_level = (L.Bank(0.0), L.LoadFactor(1.0), L.Power(0.5), 0.0)
+def _crafted():
+    """'a' ends when the power level has spooled from 0.5 to max A/B: after
+    0.5 x spool time x spool_time_scale, different per aircraft."""
+    wings_level = (L.Bank(0.0), L.LoadFactor(1.0), L.Power(1.0), 0.0)
     segments = (
-        L.Segment("a", *wings_level, AfterMachSeconds(seconds_per_mach)),
+        L.Segment("a", *wings_level, L.InputsSettled(1.0, 0.0)),
         L.Segment("b", *wings_level, L.BankCaptured(5.0 * DEG_RAD, 0.3), capture=True),
         L.Segment("c", *wings_level, L.After(0.05)),
     )
@@ -80,24 +68,28 @@ def _crafted(seconds_per_mach):
     return Maneuver("crafted", segments, Initial(throttle=0.5), params, 0.5, 10000.0, ())
 
 
-@pytest.mark.parametrize("seconds_per_mach", [0.125, 1.0])
-def test_segment_changes_at_different_times(f99a, seconds_per_mach):
-    """1.0 s/M: aircraft 0 (M 0.4) holds its bank capture in 'b' (0.3 s) while aircraft 1
-    (M 0.8) is still in 'a'. 0.125 s/M: aircraft 0 leaves 'a' at 0.05 s, aircraft 1 at
-    0.10 s; both change segments in steps where the other does too."""
-    man = _crafted(seconds_per_mach)
-    machs = np.array([0.4, 0.8])
-    batch = fly(man, f99a, mach=machs, altitude_ft=np.full(2, 10000.0))
+@pytest.mark.parametrize("a_s", [(0.05, 0.10), (0.4, 0.8)])
+def test_segment_changes_at_different_times(f99a, a_s):
+    """(0.4, 0.8) s in 'a': aircraft 0 holds its bank capture in 'b' (0.3 s) while aircraft
+    1 is still in 'a'. (0.05, 0.10) s: aircraft 0 leaves 'a' at 0.05 s, aircraft 1 at
+    0.10 s, while aircraft 0 holds in 'b'."""
+    from agility_sim.state import Design
+
+    man = _crafted()
+    scales = np.array(a_s) / (0.5 * f99a.spool_time_s)
+    batch = fly(man, f99a, mach=np.full(2, 0.5), altitude_ft=np.full(2, 10000.0),
+                design=Design(spool_time_scale=scales))
     assert np.all(batch.completed)
-    for i, m in enumerate(machs):
-        single = fly(man, f99a, mach=float(m), altitude_ft=10000.0)
+    for i, scale in enumerate(scales):
+        single = fly(man, f99a, mach=0.5, altitude_ft=10000.0,
+                     design=Design(spool_time_scale=float(scale)))
         assert single.completed
         _assert_same(batch, i, single)
-    # and the timing is the one designed: 'a' for seconds_per_mach x M, then the 0.3 s hold
-    # of 'b' (captured at once: wings level), then 0.05 s of 'c'
-    for i, m in enumerate(machs):
+    # and the timing is the one designed: 'a' for its spool time, then the 0.3 s hold of
+    # 'b' (captured at once: wings level), then 0.05 s of 'c'
+    for i, a in enumerate(a_s):
         ends = [e.time_s for e in batch.events_of(i) if e.event == EventKind.END]
-        assert ends == [pytest.approx(seconds_per_mach * m + 0.3 + 0.05, abs=1e-9)]
+        assert ends == [pytest.approx(a + 0.3 + 0.05, abs=1e-9)]
 
 
 def test_design_batch_equals_single_runs(f99a):

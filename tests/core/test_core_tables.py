@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from agility_sim.tables import _SEARCH_MAX, _SHORT_AXIS, Table1D, Table2D
+from agility_sim.tables import Table1D, Table2D
 from scipy.interpolate import RegularGridInterpolator, make_interp_spline
 
 RNG = np.random.default_rng(19910901)
@@ -120,19 +120,18 @@ def test_single_quantity_tables_scalar_and_array():
     np.testing.assert_allclose(z, [[1.25, 1.75], [2.25, 2.75]], rtol=1e-15)
 
 
-@pytest.mark.parametrize("nodes", [3, 12, _SHORT_AXIS])
+@pytest.mark.parametrize("nodes", [2, 3, 12, 40])
 def test_cell_search_same_for_any_batch_size(nodes):
-    """Large batches on short axes search by comparisons, the rest by binary search: the
-    cells, fractions and values are identical either way, nodes and clamped points too."""
+    """The cells, fractions and values are identical for a point looked up alone, in a
+    small batch or in a large one, nodes and clamped points too."""
     x = _axis(nodes, -1.0, 4.0)
     assert x.size == nodes
     y = RNG.normal(size=(3, x.size))
-    pts = RNG.uniform(x[0] - 0.5, x[-1] + 0.5, 2 * _SEARCH_MAX + 1)
+    pts = RNG.uniform(x[0] - 0.5, x[-1] + 0.5, 4097)
     pts[:nodes] = x
     table = Table1D(x, y)
-    whole, c_whole = table(pts)  # one batch beyond the binary-search size: comparisons
-    parts = [table(chunk) for chunk in np.array_split(pts, 8)]  # binary search
-    assert all(p[0].shape[1] <= _SEARCH_MAX for p in parts)
+    whole, c_whole = table(pts)
+    parts = [table(chunk) for chunk in np.array_split(pts, 8)]
     np.testing.assert_array_equal(whole, np.concatenate([p[0] for p in parts], axis=1))
     np.testing.assert_array_equal(c_whole, np.concatenate([p[1] for p in parts]))
     one = np.array([[table(float(p))[0][k] for p in pts[:200]] for k in range(3)])

@@ -16,6 +16,9 @@ rates of Tables 20-22.
 
 Point performance (agility_metrics.point) is stated in the total normal load factor N/W:
 :func:`trim_normal` solves the lift that, with T sin(alpha), gives it.
+
+The ``*_at`` functions are the compiled kernels (one point, floats); the others apply them
+over numpy arrays.
 """
 
 from __future__ import annotations
@@ -25,6 +28,8 @@ from typing import NamedTuple
 import numpy as np
 
 from agility_sim.aircraft import Aircraft
+from agility_sim.jit import flat_broadcast, inline, kernel
+from agility_sim.tables import locate2, value2
 
 _NEWTON_STEPS = 4
 
@@ -48,6 +53,36 @@ def limits_from_lift(ac: Aircraft, lift_load_factor):
     return n_max, n_min, lift_load_factor < ac.load_factor_max
 
 
+@inline
+def fmax(a, b):
+    """np.maximum of two floats: NaN if either is NaN."""
+    return a if (a >= b or a != a) else b
+
+
+@inline
+def fmin(a, b):
+    """np.minimum of two floats: NaN if either is NaN."""
+    return a if (a <= b or a != a) else b
+
+
+@inline
+def lift_for_normal_at(normal_load_factor, thrust_over_weight, alpha_per_load_factor,
+                       newton_steps):
+    """:func:`lift_for_normal` at one point."""
+    tw, b = thrust_over_weight, alpha_per_load_factor
+    n = normal_load_factor / (1.0 + tw * b)
+    for _ in range(newton_steps):
+        bn = b * n
+        n = n - (n + tw * np.sin(bn) - normal_load_factor) / (1.0 + tw * b * np.cos(bn))
+    return n
+
+
+@kernel
+def _lift_for_normal(normal, tw, b, steps, out):
+    for i in range(out.size):
+        out[i] = lift_for_normal_at(normal[i], tw[i], b[i], steps)
+
+
 def lift_for_normal(normal_load_factor, thrust_over_weight, alpha_per_load_factor,
                     newton_steps: int = 1):
     """The N_z = L/W whose total normal load factor N_z + (T/W) sin(b N_z) is the given
@@ -59,12 +94,32 @@ def lift_for_normal(normal_load_factor, thrust_over_weight, alpha_per_load_facto
     one step it is short by about (T/W) alpha^5 / 36 (~2e-6 g at alpha = 20 deg,
     T/W = 1.5), after four converged to rounding.
     """
-    tw, b = thrust_over_weight, alpha_per_load_factor
-    n = normal_load_factor / (1.0 + tw * b)
-    for _ in range(newton_steps):
-        bn = b * n
-        n = n - (n + tw * np.sin(bn) - normal_load_factor) / (1.0 + tw * b * np.cos(bn))
-    return n
+    shape, (n, tw, b) = flat_broadcast(normal_load_factor, thrust_over_weight,
+                                       alpha_per_load_factor)
+    out = np.empty(n.size)
+    _lift_for_normal(n, tw, b, int(newton_steps), out)
+    return out.reshape(shape)
+
+
+@inline
+def state_limits_at(load_factor_max, load_factor_min, lift_load_factor, thrust_n, weight_n,
+                    cla_qs_n, need_min):
+    """:func:`state_limits` at one point, with the aircraft's structural limits."""
+    tw, b = thrust_n / weight_n, weight_n / cla_qs_n
+    struct_hi = lift_for_normal_at(load_factor_max, tw, b, 1)
+    n_max = fmin(struct_hi, lift_load_factor)
+    n_min = -lift_load_factor
+    if need_min:
+        n_min = fmax(lift_for_normal_at(load_factor_min, tw, b, 1), n_min)
+    return n_max, n_min, lift_load_factor < struct_hi
+
+
+@kernel
+def _state_limits(n_hi, n_lo, lift, t, w, cla_qs, need_min, out):
+    for i in range(lift.size):
+        out[0, i], out[1, i], lim = state_limits_at(n_hi, n_lo, lift[i], t[i], w[i], cla_qs[i],
+                                                    need_min)
+        out[2, i] = lim
 
 
 def state_limits(ac: Aircraft, lift_load_factor, thrust_n, weight_n, cla_qs_n,
@@ -77,13 +132,10 @@ def state_limits(ac: Aircraft, lift_load_factor, thrust_n, weight_n, cla_qs_n,
     (:func:`lift_for_normal`; ``cla_qs_n`` = C_L_alpha q S [N/rad]). ``need_min=False``
     skips the negative structural limit (n_min is then just -C_Lmax q S / W).
     """
-    tw, b = thrust_n / weight_n, weight_n / cla_qs_n
-    struct_hi = lift_for_normal(ac.load_factor_max, tw, b)
-    n_max = np.minimum(struct_hi, lift_load_factor)
-    n_min = -lift_load_factor
-    if need_min:
-        n_min = np.maximum(lift_for_normal(ac.load_factor_min, tw, b), n_min)
-    return n_max, n_min, lift_load_factor < struct_hi
+    shape, (lift, t, w, cla) = flat_broadcast(lift_load_factor, thrust_n, weight_n, cla_qs_n)
+    out = np.empty((3, lift.size))
+    _state_limits(ac.load_factor_max, ac.load_factor_min, lift, t, w, cla, bool(need_min), out)
+    return out[0].reshape(shape), out[1].reshape(shape), out[2].reshape(shape) != 0.0
 
 
 def load_factor_limits(ac: Aircraft, dynamic_pressure_pa, mach, weight_n, wing_area_m2):
@@ -94,6 +146,37 @@ def load_factor_limits(ac: Aircraft, dynamic_pressure_pa, mach, weight_n, wing_a
     return limits_from_lift(ac, clmax * dynamic_pressure_pa * wing_area_m2 / weight_n)
 
 
+@kernel
+def trim_at(cla, cd0, k, cdsb, dynamic_pressure_pa, load_factor, weight_n, speedbrake,
+            wing_area_m2, thrust_n, normal_force, polar, polar_at, mach):
+    """(alpha, C_L, C_D, lift, drag, polar clamped) at one point (:func:`trim_coefficients`);
+    ``normal_force``: the polar is on C_N (``thrust_n`` used), else on C_L. ``polar_at``
+    >= 0: a tabulated clean polar C_D(|C|, Mach) packed at ``polar[polar_at:]``
+    (agility_sim.tables) replaces C_D0 + K C^2, looked up at ``mach``."""
+    qs = dynamic_pressure_pa * wing_area_m2
+    cl = load_factor * weight_n / qs
+    alpha = cl / cla
+    c = cl + thrust_n * np.sin(alpha) / qs if normal_force else cl
+    clamped = False
+    if polar_at < 0:
+        cd = cd0 + k * (c * c) + cdsb * speedbrake
+    else:
+        cell, tx, ty, clamped = locate2(polar, polar_at, abs(c), mach)
+        cd = value2(polar, polar_at, 0, cell, tx, ty) + cdsb * speedbrake
+    return alpha, cl, cd, qs * cl, qs * cd, clamped
+
+
+@kernel
+def _trim(coef, q, n, w, sb, s, t, normal_force, polar, polar_at, mach, out, clamped):
+    for i in range(q.size):
+        (out[0, i], out[1, i], out[2, i], out[3, i], out[4, i],
+         clamped[i]) = trim_at(coef[0, i], coef[2, i], coef[3, i], coef[4, i], q[i], n[i], w[i],
+                               sb[i], s[i], t[i], normal_force, polar, polar_at, mach[i])
+
+
+_NO_POLAR = np.zeros(1)
+
+
 def trim_coefficients(coefficients, clamped, dynamic_pressure_pa, load_factor, weight_n,
                       speedbrake, wing_area_m2, thrust_n=None, polar=None,
                       mach=None) -> AeroState:
@@ -102,18 +185,19 @@ def trim_coefficients(coefficients, clamped, dynamic_pressure_pa, load_factor, w
     polar is on the normal-force coefficient C_N (pass it when the aircraft's basis is
     normal_force). ``polar`` (the aircraft's ``drag_polar``, a table of C_D against |C| and
     Mach) replaces C_D0 + K C^2 when given, looked up at ``mach``."""
-    cla, _, cd0, k, cdsb = coefficients
-    qs = dynamic_pressure_pa * wing_area_m2
-    cl = load_factor * weight_n / qs
-    alpha = cl / cla
-    c = cl if thrust_n is None else cl + thrust_n * np.sin(alpha) / qs
-    if polar is None:
-        cd = cd0 + k * c**2 + cdsb * speedbrake
-    else:
-        (cd_clean,), polar_clamped = polar.fields(np.abs(c), mach)
-        cd = cd_clean + cdsb * speedbrake
-        clamped = clamped | polar_clamped
-    return AeroState(alpha, cl, cd, qs * cl, qs * cd, clamped)
+    normal_force = thrust_n is not None
+    shape, flat = flat_broadcast(*coefficients, dynamic_pressure_pa, load_factor, weight_n,
+                                 speedbrake, wing_area_m2, 0.0 if thrust_n is None else thrust_n,
+                                 0.0 if mach is None else mach)
+    coef = np.stack(flat[:5])
+    out = np.empty((5, coef.shape[1]))
+    polar_clamped = np.zeros(coef.shape[1], dtype=bool)
+    blob, at = (_NO_POLAR, -1) if polar is None else (polar.blob, 0)
+    _trim(coef, *flat[5:11], normal_force, blob, at, flat[11], out, polar_clamped)
+    alpha, cl, cd, lift, drag = (row.reshape(shape) for row in out)
+    if polar is not None:
+        clamped = clamped | polar_clamped.reshape(shape)
+    return AeroState(alpha, cl, cd, lift, drag, clamped)
 
 
 def trim_normal(ac: Aircraft, dynamic_pressure_pa, mach, normal_load_factor, weight_n,

@@ -13,27 +13,43 @@ Order within a step (the models are called in this fixed order):
   3. end conditions (Mach limit, ground, low speed) freeze the aircraft that meet them;
   4. derived quantities (:func:`Simulation.outputs`) are computed on demand.
 
-The same code advances one aircraft (0-d arrays, where the table and atmosphere lookups
-take a plain-float path) or a batch of N (1-d arrays); a batch equals its members flown
-one by one to rounding (tested to 1e-12).
+The step and the outputs are compiled kernels (agility_sim.jit) over a packed state, one
+(16, N) float array (one aircraft: N = 1); the same kernel advances one aircraft or a
+batch, aircraft by aircraft, so a batch equals its members flown one by one exactly.
+SimState and Outputs are the numpy views of the packed arrays.
 """
 
 from __future__ import annotations
 
 from typing import NamedTuple
 
+import numba
 import numpy as np
 
-from agility_sim import aerodynamics, controls, propulsion
+from agility_sim.aerodynamics import fmax, fmin, trim_at
 from agility_sim.aircraft import Aircraft
-from agility_sim.atmosphere import (
-    atmosphere,
-    calibrated_airspeed,
-    density_and_speed_of_sound,
-    static_pressure_pa,
-)
-from agility_sim.eom import derivatives
+from agility_sim.atmosphere import PRESSURE, atmosphere, cas_at, cell, value
+from agility_sim.controls import clip, finite_or, step_inputs
+from agility_sim.eom import rates_at
 from agility_sim.errors import InputRangeError
+from agility_sim.jit import kernel, parallel_kernel
+from agility_sim.model import (
+    G_ONSET_MAX,
+    G_ONSET_SCALE,
+    MACH_MAX,
+    NORMAL_FORCE,
+    POLAR,
+    ROLL,
+    ROLL_RATE_SCALE,
+    SPEEDBRAKE_TIME,
+    SPOOL_TIME,
+    SPOOL_TIME_SCALE,
+    THRUST_SCALE,
+    WING_AREA,
+    air_at,
+    constant,
+    model_data,
+)
 from agility_sim.state import (
     FLAG_COMMAND_REJECTED,
     FLAG_ENDED,
@@ -49,6 +65,7 @@ from agility_sim.state import (
     SimState,
     make_commands,
 )
+from agility_sim.tables import locate2, value2
 from agility_sim.units import G0_MPS2
 
 DT_DEFAULT_S = 0.01
@@ -59,7 +76,6 @@ END_REASONS = {
     FLAG_GROUND: "ground reached",
     FLAG_LOW_SPEED: "airspeed below 10 m/s",
 }
-
 
 class Outputs(NamedTuple):
     """Derived quantities of a state (SI); the CSV columns and AircraftState fields."""
@@ -94,6 +110,247 @@ class Outputs(NamedTuple):
     flags: np.ndarray
 
 
+# ---- the compiled step and outputs -------------------------------------------------------
+# A packed state is a (16, N) float array, one row per SimState field (step and flags as
+# exact floats); packed commands (7, N) in Commands order; a packed design (5, N), rows
+# agility_sim.model.THRUST_SCALE .. SPOOL_TIME_SCALE (the wing area in m^2).
+(_T, _STEP, _V, _GAMMA, _PSI, _NORTH, _EAST, _H, _W, _BANK, _N, _THROTTLE, _SPEEDBRAKE,
+ _ROLL_RATE, _N_RATE, _FLAGS) = range(16)
+
+
+@kernel
+def _stage(model, tscale, area, v, gam, psi, h, w, n, thr, sb, cmu, smu):
+    """One RK4 stage: atmosphere -> propulsion -> aerodynamics -> equations of motion, the
+    load factor held within the available one at this stage. (7 rates, clamped)."""
+    air = air_at(model, h, v, thr, w, tscale, area, n < 0.0)
+    return _stage_at(model, air, area, v, gam, psi, w, n, sb, cmu, smu)
+
+
+@kernel
+def _stage_at(model, air, area, v, gam, psi, w, n, sb, cmu, smu):
+    """:func:`_stage` with the air data (model.air_at) at its point given. The negative
+    structural limit in them may be left out for N_z >= 0, where it never binds."""
+    rho, _, mach, coef, t, fuel, clamped, limits = air
+    n_hi, n_lo, _ = limits
+    n = fmin(fmax(n, n_lo), n_hi)
+    qs = 0.5 * rho * v * v * area
+    q = qs / area
+    alpha, _, _, _, drag, _ = trim_at(coef[0], coef[2], coef[3], coef[4], q, n, w, sb, area, t,
+                                      constant(model, NORMAL_FORCE) != 0.0, model,
+                                      int(model[POLAR]), mach)
+    return rates_at(v, gam, psi, w, cmu, smu, n, t, drag, alpha, fuel), clamped
+
+
+@kernel
+def step_one(model, s, c, d, i, dt, out):
+    """Advance aircraft ``i`` of packed state ``s`` under packed commands ``c``; write its
+    new state into ``out``."""
+    tscale, area = d[THRUST_SCALE, i], d[WING_AREA, i]
+    v0, gam0, psi0, h0, w0 = s[_V, i], s[_GAMMA, i], s[_PSI, i], s[_H, i], s[_W, i]
+    bank0, n0, thr0, sb0 = s[_BANK, i], s[_N, i], s[_THROTTLE, i], s[_SPEEDBRAKE, i]
+    # non-finite command values are replaced by the ones that hold the present inputs
+    roll_value, bad1 = finite_or(c[1, i], bank0)
+    normal_value, bad2 = finite_or(c[3, i], n0)
+    power_value, bad3 = finite_or(c[5, i], thr0)
+    sb_cmd, bad4 = finite_or(c[6, i], sb0)
+    rejected = bad1 or bad2 or bad3 or bad4
+
+    air0 = air_at(model, h0, v0, thr0, w0, tscale, area, True)
+    rho0, _, mach0, coef0, t0, _, _, limits0 = air0
+    n_hi, n_lo, lift_lim = limits0
+    qs0 = 0.5 * rho0 * v0 * v0 * area
+    o_roll = int(model[ROLL])
+    cell, tx, ty, _ = locate2(model, o_roll, n0, mach0)
+    p_max = value2(model, o_roll, 0, cell, tx, ty)
+    # g onset (commanded and limit) is a rate of the normal load factor, what the pilot
+    # feels: per unit N_z it moves by 1 + T cos(alpha) / (C_L_alpha q S)
+    per_nz = 1.0 + t0 * np.cos(n0 * w0 / (coef0[0] * qs0)) / (coef0[0] * qs0)
+    if c[2, i] == NORMAL_G_ONSET:
+        normal_value = normal_value / per_nz
+    bank1, n_in, thr1, sb1, flags = step_inputs(
+        c[0, i], roll_value, c[2, i], normal_value, c[4, i], power_value, sb_cmd,
+        bank0, n0, thr0, sb0, p_max * d[ROLL_RATE_SCALE, i],
+        constant(model, G_ONSET_MAX) * d[G_ONSET_SCALE, i] / per_nz,
+        constant(model, SPOOL_TIME) * d[SPOOL_TIME_SCALE, i], constant(model, SPEEDBRAKE_TIME),
+        n_hi, n_lo, lift_lim, dt)
+    # The inputs move linearly across the step: at its start, middle (RK4 stages 2 and 3
+    # share it) and end.
+    bank_m = bank0 + 0.5 * (bank1 - bank0)
+    n_m = n0 + 0.5 * (n_in - n0)
+    thr_m = thr0 + 0.5 * (thr1 - thr0)
+    sb_m = sb0 + 0.5 * (sb1 - sb0)
+    cm0, sm0 = np.cos(bank0), np.sin(bank0)
+    cmm, smm = np.cos(bank_m), np.sin(bank_m)
+    cm1, sm1 = np.cos(bank1), np.sin(bank1)
+
+    half = 0.5 * dt
+    k1, c1 = _stage_at(model, air0, area, v0, gam0, psi0, w0, n0, sb0, cm0, sm0)
+    k2, c2 = _stage(model, tscale, area, v0 + half * k1[0], gam0 + half * k1[1],
+                    psi0 + half * k1[2], h0 + half * k1[5], w0 + half * k1[6], n_m, thr_m,
+                    sb_m, cmm, smm)
+    k3, c3 = _stage(model, tscale, area, v0 + half * k2[0], gam0 + half * k2[1],
+                    psi0 + half * k2[2], h0 + half * k2[5], w0 + half * k2[6], n_m, thr_m,
+                    sb_m, cmm, smm)
+    k4, c4 = _stage(model, tscale, area, v0 + dt * k3[0], gam0 + dt * k3[1],
+                    psi0 + dt * k3[2], h0 + dt * k3[5], w0 + dt * k3[6], n_in, thr1, sb1,
+                    cm1, sm1)
+    sixth = dt / 6.0
+    v1 = v0 + sixth * (k1[0] + 2.0 * (k2[0] + k3[0]) + k4[0])
+    gam1 = gam0 + sixth * (k1[1] + 2.0 * (k2[1] + k3[1]) + k4[1])
+    psi1 = psi0 + sixth * (k1[2] + 2.0 * (k2[2] + k3[2]) + k4[2])
+    north1 = s[_NORTH, i] + sixth * (k1[3] + 2.0 * (k2[3] + k3[3]) + k4[3])
+    east1 = s[_EAST, i] + sixth * (k1[4] + 2.0 * (k2[4] + k3[4]) + k4[4])
+    h1 = h0 + sixth * (k1[5] + 2.0 * (k2[5] + k3[5]) + k4[5])
+    w1 = w0 + sixth * (k1[6] + 2.0 * (k2[6] + k3[6]) + k4[6])
+
+    # The load factor state stays within the available one at the new (q, M).
+    _, _, mach1, _, _, _, _, limits1 = air_at(model, h1, v1, thr1, w1, tscale, area, True)
+    n1 = fmin(fmax(n_in, limits1[1]), limits1[0])
+
+    if rejected:
+        flags |= FLAG_COMMAND_REJECTED
+    if c1 or c2 or c3 or c4:
+        flags |= FLAG_TABLE_CLAMPED
+    if n1 != n_in:
+        flags |= FLAG_LIFT_LIMITED
+    total = v1 + gam1 + psi1 + north1 + east1 + h1 + w1
+    if mach1 >= constant(model, MACH_MAX):
+        flags |= FLAG_MACH_LIMIT | FLAG_ENDED
+    if h1 <= 0.0:
+        flags |= FLAG_GROUND | FLAG_ENDED
+    if v1 < MIN_AIRSPEED_MPS or not np.isfinite(total):
+        flags |= FLAG_LOW_SPEED | FLAG_ENDED
+    old_flags = int(s[_FLAGS, i])
+    if (old_flags & FLAG_ENDED) != 0:  # ended before: nothing moves, the flags stay
+        for j in range(16):
+            out[j, i] = s[j, i]
+        out[_ROLL_RATE, i] = 0.0
+        out[_N_RATE, i] = 0.0
+        return
+    if (flags & FLAG_ENDED) != 0:  # a step that ends a run is not taken
+        for j in range(16):
+            out[j, i] = s[j, i]
+        out[_ROLL_RATE, i] = 0.0
+        out[_N_RATE, i] = 0.0
+        out[_FLAGS, i] = flags
+        return
+    out[_STEP, i] = s[_STEP, i] + 1.0
+    out[_T, i] = (s[_STEP, i] + 1.0) * dt
+    out[_V, i] = v1
+    out[_GAMMA, i] = gam1
+    out[_PSI, i] = psi1
+    out[_NORTH, i] = north1
+    out[_EAST, i] = east1
+    out[_H, i] = h1
+    out[_W, i] = w1
+    out[_BANK, i] = bank1
+    out[_N, i] = n1
+    out[_THROTTLE, i] = thr1
+    out[_SPEEDBRAKE, i] = sb1
+    out[_ROLL_RATE, i] = (bank1 - bank0) / dt
+    out[_N_RATE, i] = (n1 - n0) / dt
+    out[_FLAGS, i] = flags
+
+
+@kernel
+def step_packed(model, s, c, d, dt, out):
+    """Advance every aircraft of packed state ``s`` by one step (see the module docstring)."""
+    for i in range(s.shape[1]):
+        step_one(model, s, c, d, i, dt, out)
+
+
+@parallel_kernel
+def step_packed_parallel(model, s, c, d, dt, out):
+    """:func:`step_packed` over the machine's cores (aircraft are independent: the same
+    numbers)."""
+    for i in numba.prange(s.shape[1]):
+        step_one(model, s, c, d, i, dt, out)
+
+
+#: batches at least this large are stepped on all cores
+PARALLEL_MIN_AIRCRAFT = 2048
+
+
+N_OUTPUTS = 28
+
+
+@kernel
+def outputs_one(model, s, d, i, o):
+    """Write the Outputs of aircraft ``i`` of packed state ``s`` into column ``i`` of
+    ``o`` (28 rows in Outputs order)."""
+    area = d[WING_AREA, i]
+    v, h, w, n = s[_V, i], s[_H, i], s[_W, i], s[_N, i]
+    gam, phi, sb = s[_GAMMA, i], s[_BANK, i], s[_SPEEDBRAKE, i]
+    rho, _, mach, coef, t, fuel, _, limits = air_at(model, h, v, s[_THROTTLE, i], w,
+                                                    d[THRUST_SCALE, i], area, True)
+    q = 0.5 * rho * (v * v)
+    a, _, _, lift, drag, _ = trim_at(coef[0], coef[2], coef[3], coef[4], q, n, w, sb, area, t,
+                                     constant(model, NORMAL_FORCE) != 0.0, model,
+                                     int(model[POLAR]), mach)
+    theta = np.arcsin(clip(np.cos(a) * np.sin(gam) + np.sin(a) * np.cos(gam) * np.cos(phi),
+                           -1.0, 1.0))
+    ps = v * (t * np.cos(a) - drag) / w
+    j, f = cell(h)
+    o[0, i] = s[_T, i]
+    o[1, i] = s[_NORTH, i]
+    o[2, i] = s[_EAST, i]
+    o[3, i] = h
+    o[4, i] = v
+    o[5, i] = cas_at(mach, value(PRESSURE, j, f))
+    o[6, i] = mach
+    o[7, i] = q
+    o[8, i] = gam
+    o[9, i] = s[_PSI, i]
+    o[10, i] = phi
+    o[11, i] = s[_ROLL_RATE, i]
+    o[12, i] = a
+    o[13, i] = theta
+    o[14, i] = n
+    o[15, i] = n + t * np.sin(a) / w
+    o[16, i] = s[_N_RATE, i]
+    o[17, i] = limits[0]
+    o[18, i] = lift
+    o[19, i] = drag
+    o[20, i] = t
+    o[21, i] = w
+    o[22, i] = -fuel
+    o[23, i] = h + (v * v) / (2.0 * G0_MPS2)
+    o[24, i] = ps
+    o[25, i] = s[_THROTTLE, i]
+    o[26, i] = sb
+    o[27, i] = s[_FLAGS, i]
+
+
+@kernel
+def outputs_packed(model, s, d, o):
+    """The Outputs of every aircraft of packed state ``s`` into ``o`` (28, N)."""
+    for i in range(s.shape[1]):
+        outputs_one(model, s, d, i, o)
+
+
+def _pack(values, n: int) -> np.ndarray:
+    """NamedTuple fields (arrays of one shape, or broadcastable) as one (k, n) float array."""
+    try:
+        packed = np.array(values, dtype=float)
+    except ValueError:  # fields of different shapes: broadcast them
+        packed = np.array(np.broadcast_arrays(*(np.asarray(v, float) for v in values)))
+    return packed.reshape(len(values), n)
+
+
+def _state_of(packed: np.ndarray, shape: tuple[int, ...]) -> SimState:
+    """The SimState of a packed (16, N) array: row views for a batch; numpy scalars (0-d,
+    like the arrays of one aircraft, and far quicker to make) for one aircraft."""
+    if shape == ():
+        rows = list(packed[:, 0])
+        rows[_STEP] = np.int64(rows[_STEP])
+        rows[_FLAGS] = np.uint32(rows[_FLAGS])
+    else:
+        rows = [packed[k].reshape(shape) for k in range(16)]
+        rows[_STEP] = rows[_STEP].astype(np.int64)
+        rows[_FLAGS] = rows[_FLAGS].astype(np.uint32)
+    return SimState._make(rows)
+
+
 class Simulation:
     """A point-mass simulation of one aircraft model, with per-aircraft design scales."""
 
@@ -106,7 +363,47 @@ class Simulation:
         self.dt_s = float(dt_s)
         d = self.design
         self.wing_area_m2 = aircraft.wing_area_m2 * np.asarray(d.wing_area_scale, dtype=float)
-        self._air_memo: tuple | None = None  #: ((h, V, power level, W), result) of the last _air
+        self.model = model_data(aircraft)
+        self._designs: dict[tuple[int, ...], np.ndarray] = {}
+        #: (state, its packed form) of the last state made here, (commands, packed)
+        self._last_state: tuple[SimState, np.ndarray] | None = None
+        self._last_cmd: tuple[Commands, np.ndarray] | None = None
+
+    # -- packing for the kernels ----------------------------------------------------------
+    def packed_design(self, shape: tuple[int, ...]) -> np.ndarray:
+        """The design as the kernels take it, (5, N) for states of ``shape``."""
+        d = self._designs.get(shape)
+        if d is None:
+            n = int(np.prod(shape))
+            rows = (self.design.thrust_scale, self.wing_area_m2, self.design.roll_rate_scale,
+                    self.design.g_onset_scale, self.design.spool_time_scale)
+            d = np.ascontiguousarray(np.array(
+                [np.broadcast_to(np.asarray(r, dtype=float), shape) for r in rows]
+            ).reshape(5, n))
+            self._designs[shape] = d
+        return d
+
+    def packed_state(self, state: SimState) -> np.ndarray:
+        """``state`` as one (16, N) float array (the last state made here is not packed
+        again: states are values)."""
+        last = self._last_state
+        if last is not None and last[0] is state:
+            return last[1]
+        return _pack(state, int(np.size(state.time_s)))
+
+    def state_of(self, packed: np.ndarray, shape: tuple[int, ...]) -> SimState:
+        """The SimState of a packed (16, N) array, remembered as the last made here."""
+        state = _state_of(packed, shape)
+        self._last_state = (state, packed)
+        return state
+
+    def _packed_commands(self, cmd: Commands, n: int) -> np.ndarray:
+        last = self._last_cmd
+        if last is not None and last[0] is cmd:
+            return last[1]
+        packed = _pack(cmd, n)
+        self._last_cmd = (cmd, packed)
+        return packed
 
     # -- initial conditions -------------------------------------------------------------
     def initial_state(self, altitude_m, mach, *, flight_path_angle_rad=0.0, heading_rad=0.0,
@@ -168,175 +465,37 @@ class Simulation:
             lo = np.where(excess, lo, mid)
         return s
 
-    # -- models ---------------------------------------------------------------------
-    def _air(self, h, v, throttle, w):
-        """(density, speed of sound, Mach, (aero coefficients, clamped), propulsion.thrust,
-        aerodynamics.state_limits) at altitude h, true airspeed V, power level and weight:
-        the lookups every evaluation at a state starts with, and its available load factors.
-
-        The last result is remembered by the identity of its four arrays (states are never
-        modified in place), so a step's end, the outputs of the state it makes and the next
-        step's start share one set of lookups and limits.
-        """
-        memo = self._air_memo
-        if memo is not None and all(a is b for a, b in zip(memo[0], (h, v, throttle, w),
-                                                         strict=True)):
-            return memo[1]
-        ac = self.aircraft
-        rho, sos = density_and_speed_of_sound(h)
-        mach = v / sos
-        coef, c_aero = ac.aero.fields(mach)
-        thrust = propulsion.thrust(ac, h, mach, throttle, self.design.thrust_scale)
-        qs = 0.5 * rho * v * v * self.wing_area_m2
-        limits = aerodynamics.state_limits(ac, coef[1] * qs / w, thrust[0], w, coef[0] * qs)
-        air = (rho, sos, mach, (coef, c_aero), thrust, limits)
-        self._air_memo = ((h, v, throttle, w), air)
-        return air
-
-    def _rates(self, x, n, thr, sb, bank_cos_sin, air=None, thrust=None):
-        """One RK4 stage: atmosphere -> propulsion -> aerodynamics -> equations of motion.
-
-        ``x`` is (V, gamma, psi, h, W); the load factor is held within the available one
-        at this stage (aerodynamics.state_limits: C_L never exceeds C_Lmax, the total normal
-        load factor never n_max). ``air`` optionally gives the (density, speed of sound,
-        Mach, coefficients, clamped) and ``thrust`` the propulsion.thrust result already
-        evaluated at this point.
-        """
-        ac = self.aircraft
-        v, gam, psi, h, w = x
-        if air is None:
-            rho, sos = density_and_speed_of_sound(h)
-            mach = v / sos
-            coef, c_aero = ac.aero.fields(mach)
-        else:
-            rho, sos, mach, coef, c_aero = air
-        if thrust is None:
-            t, fuel, c_prop = propulsion.thrust(ac, h, mach, thr, self.design.thrust_scale)
-        else:
-            t, fuel, c_prop = thrust
-        qs = 0.5 * rho * v * v * self.wing_area_m2
-        # (the negative structural limit only matters where N_z is negative)
-        n_hi, n_lo, _ = aerodynamics.state_limits(ac, coef[1] * qs / w, t, w, coef[0] * qs,
-                                                  need_min=bool(np.any(n < 0.0)))
-        n = np.minimum(np.maximum(n, n_lo), n_hi)
-        q = qs / self.wing_area_m2
-        aero = aerodynamics.trim_coefficients(coef, c_aero, q, n, w, sb, self.wing_area_m2,
-                                              t if ac.drag_on_normal_force else None,
-                                              ac.drag_polar, mach)
-        rates = derivatives(v, gam, psi, w, None, n, t, aero.drag_n, aero.angle_of_attack_rad,
-                            fuel, bank_cos_sin=bank_cos_sin)
-        return rates, c_aero | c_prop
-
+    # -- the step -----------------------------------------------------------------------
     def step(self, state: SimState, cmd: Commands) -> SimState:
         """Advance every active aircraft by one step of ``dt_s`` under ``cmd``."""
-        ac, d, dt = self.aircraft, self.design, self.dt_s
-        cmd, rejected = controls.sanitize(cmd, lambda: self.hold_commands(state))
-        v0, h0, w0 = state.true_airspeed_mps, state.altitude_m, state.weight_n
-        rho0, sos0, mach0, (coef0, c_aero0), thrust0, limits0 = self._air(h0, v0, state.throttle,
-                                                                          w0)
-        n_hi, n_lo, lift_lim = limits0
-        qs0 = 0.5 * rho0 * v0 * v0 * self.wing_area_m2
-        p_max, _ = ac.roll_rate_max_rad_s.fields(state.load_factor, mach0)
-        # g onset (commanded and limit) is a rate of the normal load factor, what the pilot
-        # feels: per unit N_z it moves by 1 + T cos(alpha) / (C_L_alpha q S)
-        per_nz = 1.0 + thrust0[0] * np.cos(state.load_factor * w0 / (coef0[0] * qs0)) / (
-            coef0[0] * qs0)
-        cmd = cmd._replace(normal_value=np.where(cmd.normal_mode == NORMAL_G_ONSET,
-                                                 cmd.normal_value / per_nz, cmd.normal_value))
-        inp = controls.step_inputs(
-            cmd, state.bank_angle_rad, state.load_factor, state.throttle, state.speedbrake,
-            p_max[0] * d.roll_rate_scale, ac.g_onset_max_per_s * d.g_onset_scale / per_nz,
-            ac.spool_time_s * d.spool_time_scale, ac.speedbrake_time_s, n_hi, n_lo, lift_lim, dt,
-        )
-        # The inputs move linearly across the step: at its start, middle (RK4 stages 2 and
-        # 3 share it) and end.
-        u0 = (state.bank_angle_rad, state.load_factor, state.throttle, state.speedbrake)
-        u1 = (inp.bank_angle_rad, inp.load_factor, inp.throttle, inp.speedbrake)
-        um = tuple(a + 0.5 * (b - a) for a, b in zip(u0, u1, strict=True))
-        trig = [(np.cos(u[0]), np.sin(u[0])) for u in (u0, um, u1)]
-
-        x0 = (v0, state.flight_path_angle_rad, state.heading_rad, h0, w0)
-        half = 0.5 * dt
-        k1, c1 = self._rates(x0, *u0[1:], trig[0], air=(rho0, sos0, mach0, coef0, c_aero0),
-                             thrust=thrust0)
-        x = tuple(a + half * k for a, k in zip(x0, _fed_back(k1), strict=True))
-        k2, c2 = self._rates(x, *um[1:], trig[1])
-        x = tuple(a + half * k for a, k in zip(x0, _fed_back(k2), strict=True))
-        k3, c3 = self._rates(x, *um[1:], trig[1])
-        x = tuple(a + dt * k for a, k in zip(x0, _fed_back(k3), strict=True))
-        k4, c4 = self._rates(x, *u1[1:], trig[2])
-        sixth = dt / 6.0
-        start = (v0, x0[1], x0[2], state.north_m, state.east_m, h0, w0)
-        x1 = tuple(a + sixth * (p + 2.0 * (q + r) + s)
-                   for a, p, q, r, s in zip(start, k1, k2, k3, k4, strict=True))
-        v1, h1, w1 = x1[0], x1[5], x1[6]
-
-        # The load factor state stays within the available one at the new (q, M).
-        _, _, mach1, _, _, (n_hi1, n_lo1, _) = self._air(h1, v1, inp.throttle, w1)
-        n1 = np.minimum(np.maximum(inp.load_factor, n_lo1), n_hi1)
-
-        active = (np.asarray(state.flags) & FLAG_ENDED) == 0
-        flags = inp.flags | controls.bits(rejected, FLAG_COMMAND_REJECTED)
-        flags |= controls.bits(c1 | c2 | c3 | c4, FLAG_TABLE_CLAMPED)
-        flags |= controls.bits(n1 != inp.load_factor, FLAG_LIFT_LIMITED)
-        total = x1[0] + x1[1] + x1[2] + x1[3] + x1[4] + x1[5] + x1[6]
-        flags |= controls.bits(mach1 >= ac.mach_max, FLAG_MACH_LIMIT | FLAG_ENDED)
-        flags |= controls.bits(h1 <= 0.0, FLAG_GROUND | FLAG_ENDED)
-        flags |= controls.bits((v1 < MIN_AIRSPEED_MPS) | ~np.isfinite(total),
-                               FLAG_LOW_SPEED | FLAG_ENDED)
-        # A step that ends a run is not taken: the state stays at its last valid values.
-        take = active & ((flags & FLAG_ENDED) == 0)
-        new = SimState(
-            time_s=(state.step + 1) * dt, step=state.step + 1,
-            true_airspeed_mps=v1, flight_path_angle_rad=x1[1], heading_rad=x1[2],
-            north_m=x1[3], east_m=x1[4], altitude_m=h1, weight_n=w1,
-            bank_angle_rad=inp.bank_angle_rad, load_factor=n1, throttle=inp.throttle,
-            speedbrake=inp.speedbrake, roll_rate_rad_s=(inp.bank_angle_rad - u0[0]) / dt,
-            load_factor_rate_per_s=(n1 - u0[1]) / dt, flags=flags,
-        )
-        if take.all():
-            return new
-        old = state._replace(roll_rate_rad_s=np.zeros_like(v0),
-                             load_factor_rate_per_s=np.zeros_like(v0))
-        fields = [np.where(take, a, b) for a, b in zip(new[:-1], old[:-1], strict=True)]
-        return SimState(*fields, flags=np.where(active, flags, state.flags).astype(np.uint32))
+        shape = np.shape(state.time_s)
+        s = self.packed_state(state)
+        n = s.shape[1]
+        out = np.empty_like(s)
+        kernel = step_packed_parallel if n >= PARALLEL_MIN_AIRCRAFT else step_packed
+        kernel(self.model, s, self._packed_commands(cmd, n), self.packed_design(shape),
+               self.dt_s, out)
+        return self.state_of(out, shape)
 
     # -- derived quantities ---------------------------------------------------------
     def outputs(self, state: SimState) -> Outputs:
         """All derived quantities of ``state``."""
-        ac = self.aircraft
-        v, h, w, n = (state.true_airspeed_mps, state.altitude_m, state.weight_n,
-                      state.load_factor)
-        rho, _, mach, (coef, c_aero), (t, fuel, _), (n_hi, _, _) = self._air(
-            h, v, state.throttle, w)
-        q = 0.5 * rho * v**2
-        aero = aerodynamics.trim_coefficients(coef, c_aero, q, n, w, state.speedbrake,
-                                              self.wing_area_m2,
-                                              t if ac.drag_on_normal_force else None,
-                                              ac.drag_polar, mach)
-        a, gam, phi = aero.angle_of_attack_rad, state.flight_path_angle_rad, state.bank_angle_rad
-        theta = np.arcsin(np.clip(np.cos(a) * np.sin(gam) + np.sin(a) * np.cos(gam) * np.cos(phi),
-                                  -1.0, 1.0))
-        ps = v * (t * np.cos(a) - aero.drag_n) / w
-        return Outputs(
-            time_s=state.time_s, north_m=state.north_m, east_m=state.east_m, altitude_m=h,
-            true_airspeed_mps=v,
-            calibrated_airspeed_mps=calibrated_airspeed(mach, static_pressure_pa(h)),
-            mach=mach, dynamic_pressure_pa=q, flight_path_angle_rad=gam,
-            heading_rad=state.heading_rad, bank_angle_rad=phi,
-            roll_rate_rad_s=state.roll_rate_rad_s, angle_of_attack_rad=a, pitch_angle_rad=theta,
-            load_factor=n, normal_load_factor=n + t * np.sin(a) / w,
-            load_factor_rate_per_s=state.load_factor_rate_per_s,
-            load_factor_available=n_hi, lift_n=aero.lift_n, drag_n=aero.drag_n, thrust_n=t,
-            weight_n=w, weight_rate_n_s=-fuel, specific_energy_m=h + v**2 / (2.0 * G0_MPS2),
-            specific_excess_power_mps=ps, throttle=state.throttle, speedbrake=state.speedbrake,
-            flags=state.flags,
-        )
+        shape = np.shape(state.time_s)
+        s = self.packed_state(state)
+        o = np.empty((N_OUTPUTS, s.shape[1]))
+        outputs_packed(self.model, s, self.packed_design(shape), o)
+        return outputs_of(o, shape)
 
 
-def _fed_back(k):
-    """The rates of the state components the stage rates depend on: (V, gamma, psi, h, W)."""
-    return k[0], k[1], k[2], k[5], k[6]
+def outputs_of(packed: np.ndarray, shape: tuple[int, ...]) -> Outputs:
+    """The Outputs of a packed (28, N) array (numpy scalars for one aircraft)."""
+    if shape == ():
+        rows = list(packed[:, 0])
+        rows[27] = np.uint32(rows[27])
+    else:
+        rows = [packed[k].reshape(shape) for k in range(N_OUTPUTS)]
+        rows[27] = rows[27].astype(np.uint32)
+    return Outputs._make(rows)
 
 
 def end_reason(flags: int) -> str:

@@ -1,7 +1,8 @@
 """Named state, commands and design parameters of the point-mass simulation.
 
 Every field is a float (or int) numpy array of one common shape: ``()`` for a single
-aircraft, ``(N,)`` for a batch of N. Units are in the names (SI).
+aircraft (a 0-d array or a numpy scalar), ``(N,)`` for a batch of N. Units are in the
+names (SI).
 """
 
 from __future__ import annotations

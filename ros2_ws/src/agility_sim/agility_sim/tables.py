@@ -2,62 +2,117 @@
 
 Piecewise-linear (1-D) and bilinear (2-D) interpolation on strictly increasing axes. A
 table may stack several quantities on the same axes (leading dimension), so that one axis
-search serves them all: the hot path of a batch of thousands of aircraft.
+search serves them all.
 
 Points outside a table are clamped to its edge and reported in a boolean mask, so the
 caller can flag them (``FLAG_TABLE_CLAMPED``); nothing is extrapolated silently. The
 results equal scipy's ``make_interp_spline(k=1)`` and ``RegularGridInterpolator`` on the
-clamped points (tested), computed with one cell search per axis and precomputed cell
-slopes (the hot path of a batch).
+clamped points (tested), computed with one binary cell search per axis and precomputed
+cell slopes.
+
+The lookups are compiled kernels over a table packed into a flat float array (``blob``)
+at an offset, so that a whole aircraft model is one array for the kernels
+(agility_sim.model); the classes pack their table and give the numpy interface.
+
+* 1-D: ``[n, k, nodes (n), 1/widths (n-1), node values (k, n-1), steps (k, n-1)]``;
+* 2-D: ``[nx, ny, k, x nodes, 1/x widths, y nodes, 1/y widths, (4, k, cells)]``, per
+  cell (i, j) = i (ny-1) + j the value at (i, j), its steps along y and x, and the twist,
+  so that the bilinear form is z00 + ty dzy + tx (dzx + ty dzxy).
 """
 
 from __future__ import annotations
 
-import bisect
-
 import numpy as np
 
-#: Batches larger than _SEARCH_MAX on axes up to _SHORT_AXIS points are searched by
-#: comparisons against every inner node (faster there than a binary search); the rest by
-#: ``np.searchsorted``. Both give the same cell (NaN: either, its fraction is NaN).
-_SHORT_AXIS = 16
-_SEARCH_MAX = 2048
+from agility_sim.jit import flat_broadcast, inline, kernel
 
 
-class _Axis:
-    """A strictly increasing axis prepared for fast cell location."""
+def _pack1(x: np.ndarray, rows: np.ndarray) -> np.ndarray:
+    return np.concatenate([[x.size, rows.shape[0]], x, 1.0 / np.diff(x),
+                           rows[:, :-1].ravel(), np.diff(rows, axis=1).ravel()])
 
-    def __init__(self, x: np.ndarray) -> None:
-        self.x = x
-        self.lo, self.hi = float(x[0]), float(x[-1])
-        self.inner = np.ascontiguousarray(x[1:-1])
-        self.inner_col = self.inner.reshape(-1, 1)
-        self.inv_width = 1.0 / np.diff(x)
-        self.last_cell = x.size - 2
-        self._nodes = [float(v) for v in x]
-        self._inv_width = [float(v) for v in self.inv_width]
 
-    def locate(self, x: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """Cell index, fraction within the cell, and clamped mask of ``x``."""
-        if x.ndim == 0:  # one aircraft: plain floats, the same IEEE arithmetic, far faster
-            xf = float(x)
-            xc = min(max(xf, self.lo), self.hi)  # NaN stays NaN (and counts as clamped)
-            i = max(min(bisect.bisect_right(self._nodes, xc) - 1, self.last_cell), 0)
-            return i, (xc - self._nodes[i]) * self._inv_width[i], xc != xf
-        xc = np.minimum(np.maximum(x, self.lo), self.hi)  # np.clip's values, two ufunc calls
-        # the cell: the number of inner nodes <= x (x is within the axis now)
-        if xc.size > _SEARCH_MAX and self.x.size <= _SHORT_AXIS:
-            below = (xc.reshape(1, -1) >= self.inner_col).view(np.uint8)
-            i = below.sum(axis=0, dtype=np.uint8).astype(np.intp).reshape(xc.shape)
+def _pack2(x: np.ndarray, y: np.ndarray, zk: np.ndarray) -> np.ndarray:
+    z00 = zk[:, :-1, :-1]
+    dzy = zk[:, :-1, 1:] - z00
+    dzx = zk[:, 1:, :-1] - z00
+    dzxy = zk[:, 1:, 1:] - zk[:, 1:, :-1] - dzy
+    cells = np.stack([c.reshape(zk.shape[0], -1) for c in (z00, dzy, dzx, dzxy)])
+    return np.concatenate([[x.size, y.size, zk.shape[0]], x, 1.0 / np.diff(x), y,
+                           1.0 / np.diff(y), cells.ravel()])
+
+
+@inline
+def locate(b, nodes, n, x):
+    """(cell index, fraction within the cell, clamped) of ``x`` on the axis of ``n`` nodes
+    at ``b[nodes:]`` (1/widths following); NaN stays NaN (and counts as clamped)."""
+    lo, hi = b[nodes], b[nodes + n - 1]
+    xc = lo if lo > x else x
+    xc = hi if hi < xc else xc
+    i, j = 0, n - 2
+    while i < j:  # the last cell whose lower node is <= xc
+        m = (i + j + 1) // 2
+        if b[nodes + m] <= xc:
+            i = m
         else:
-            i = np.searchsorted(self.inner, xc, side="right")
-        t = (xc - self.x.take(i)) * self.inv_width.take(i)
-        return i, t, xc != x
+            j = m - 1
+    return i, (xc - b[nodes + i]) * b[nodes + n + i], xc != x
 
 
-def _locate(axis: np.ndarray, x: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """Cell index, fraction within the cell, and clamped mask of ``x`` on ``axis``."""
-    return _Axis(axis).locate(np.asarray(x, dtype=float))
+@inline
+def locate1(b, o, x):
+    """(cell, fraction, clamped) of ``x`` on the 1-D table at ``b[o:]``."""
+    return locate(b, o + 2, int(b[o]), x)
+
+
+@inline
+def value1(b, o, k, i, t):
+    """Quantity ``k`` of the 1-D table at ``b[o:]`` in cell ``i`` at fraction ``t``."""
+    n, nk = int(b[o]), int(b[o + 1])
+    y0 = o + 2 + 2 * n - 1 + k * (n - 1) + i
+    return b[y0] + t * b[y0 + nk * (n - 1)]
+
+
+@inline
+def locate2(b, o, x, y):
+    """(cell, x fraction, y fraction, clamped) on the 2-D table at ``b[o:]``."""
+    nx, ny = int(b[o]), int(b[o + 1])
+    i, tx, cx = locate(b, o + 3, nx, x)
+    j, ty, cy = locate(b, o + 3 + 2 * nx - 1, ny, y)
+    return i * (ny - 1) + j, tx, ty, cx or cy
+
+
+@inline
+def value2(b, o, k, cell, tx, ty):
+    """Quantity ``k`` of the 2-D table at ``b[o:]`` in ``cell`` at fractions (tx, ty)."""
+    nx, ny, nk = int(b[o]), int(b[o + 1]), int(b[o + 2])
+    size = nk * (nx - 1) * (ny - 1)
+    z00 = o + 3 + 2 * nx - 1 + 2 * ny - 1 + k * (nx - 1) * (ny - 1) + cell
+    return (((ty * b[z00 + 3 * size] + b[z00 + 2 * size]) * tx + b[z00])
+            + ty * b[z00 + size])
+
+
+@kernel
+def _fields1(b, x, out, clamped):
+    for n in range(x.size):
+        i, t, c = locate1(b, 0, x[n])
+        for k in range(out.shape[0]):
+            out[k, n] = value1(b, 0, k, i, t)
+        clamped[n] = c
+
+
+@kernel
+def _fields2(b, x, y, out, clamped):
+    for n in range(x.size):
+        cell, tx, ty, c = locate2(b, 0, x[n], y[n])
+        for k in range(out.shape[0]):
+            out[k, n] = value2(b, 0, k, cell, tx, ty)
+        clamped[n] = c
+
+
+def _unpack(out: np.ndarray, clamped: np.ndarray, shape: tuple[int, ...]):
+    """Per quantity one array of ``shape`` (0-d for a scalar point) and the clamped mask."""
+    return [row.reshape(shape) for row in out], clamped.reshape(shape)
 
 
 class Table1D:
@@ -68,14 +123,9 @@ class Table1D:
         self.y = np.asarray(y, dtype=float)
         if self.x.size < 2:
             raise ValueError("a table needs at least two points on its axis")
-        self._axis = _Axis(self.x)
-        rows = self.y.reshape(-1, self.x.size)
-        # per quantity: the node values and the steps to the next node, stacked so that one
-        # take per array serves every quantity
-        self._y0 = np.ascontiguousarray(rows[:, :-1])
-        self._dy = np.ascontiguousarray(np.diff(rows, axis=1))
-        self._rows_scalar = [(list(y0), list(dy))
-                             for y0, dy in zip(self._y0, self._dy, strict=True)]
+        self.quantities = self.y.reshape(-1, self.x.size).shape[0]
+        #: the table packed for the kernels (see the module docstring)
+        self.blob = _pack1(self.x, self.y.reshape(-1, self.x.size))
 
     def __call__(self, x) -> tuple[np.ndarray, np.ndarray]:
         """Return (y, clamped) at ``x``; y has shape x.shape or (k, *x.shape)."""
@@ -84,12 +134,13 @@ class Table1D:
         return np.stack(values).reshape(self.y.shape[:-1] + clamped.shape), clamped
 
     def fields(self, x) -> tuple[list[np.ndarray], np.ndarray]:
-        """([y_0, ..., y_k-1], clamped) at ``x``: one array per quantity (the hot path)."""
+        """([y_0, ..., y_k-1], clamped) at ``x``: one array per quantity."""
         xa = np.asarray(x, dtype=float)
-        i, t, clamped = self._axis.locate(xa)
-        if xa.ndim == 0:
-            return [y0[i] + t * dy[i] for y0, dy in self._rows_scalar], clamped
-        return list(self._y0.take(i, axis=1) + t * self._dy.take(i, axis=1)), clamped
+        flat = np.ascontiguousarray(xa.ravel())
+        out = np.empty((self.quantities, flat.size))
+        clamped = np.empty(flat.size, dtype=bool)
+        _fields1(self.blob, flat, out, clamped)
+        return _unpack(out, clamped, xa.shape)
 
 
 class Table2D:
@@ -101,21 +152,10 @@ class Table2D:
         self.z = np.asarray(z, dtype=float)
         if self.x.size < 2 or self.y.size < 2:
             raise ValueError("a 2-D table needs at least two points on each axis")
-        self._ax, self._ay = _Axis(self.x), _Axis(self.y)
-        # Per quantity and cell (i, j), flattened as i*(ny-1) + j: the value at (i, j), its
-        # steps along y and along x, and the twist, so that the bilinear form is
-        # z00 + ty dzy + tx (dzx + ty dzxy).
-        self._ncell_y = self.y.size - 1
         zk = self.z.reshape(-1, self.x.size, self.y.size)
-        z00 = zk[:, :-1, :-1]
-        dzy = zk[:, :-1, 1:] - z00
-        dzx = zk[:, 1:, :-1] - z00
-        dzxy = zk[:, 1:, 1:] - zk[:, 1:, :-1] - dzy
-        # (4, quantities, cells): one take serves every quantity and coefficient
-        self._cells = np.ascontiguousarray(
-            np.stack([c.reshape(zk.shape[0], -1) for c in (z00, dzy, dzx, dzxy)]))
-        self._cells_scalar = [tuple(list(self._cells[c, k]) for c in range(4))
-                              for k in range(zk.shape[0])]
+        self.quantities = zk.shape[0]
+        #: the table packed for the kernels (see the module docstring)
+        self.blob = _pack2(self.x, self.y, zk)
 
     def __call__(self, x, y) -> tuple[np.ndarray, np.ndarray]:
         """Return (z, clamped) at (``x``, ``y``), broadcast together."""
@@ -125,20 +165,8 @@ class Table2D:
 
     def fields(self, x, y) -> tuple[list[np.ndarray], np.ndarray]:
         """([z_0, ..., z_k-1], clamped) at (``x``, ``y``): one array per quantity."""
-        xa, ya = np.asarray(x, dtype=float), np.asarray(y, dtype=float)
-        if xa.shape != ya.shape:
-            xa, ya = np.broadcast_arrays(xa, ya)
-        i, tx, cx = self._ax.locate(xa)
-        j, ty, cy = self._ay.locate(ya)
-        cell = i * self._ncell_y + j
-        if xa.ndim == 0:
-            # the same operations in the same order as the array path below
-            return [((ty * dzxy[cell] + dzx[cell]) * tx + z00[cell]) + ty * dzy[cell]
-                    for z00, dzy, dzx, dzxy in self._cells_scalar], cx | cy
-        z00, dzy, dzx, dzxy = self._cells.take(cell, axis=2)  # each (quantities, *shape)
-        z = ty * dzxy
-        z += dzx
-        z *= tx
-        z += z00
-        z += ty * dzy
-        return list(z), cx | cy
+        shape, (fx, fy) = flat_broadcast(x, y)
+        out = np.empty((self.quantities, fx.size))
+        clamped = np.empty(fx.size, dtype=bool)
+        _fields2(self.blob, fx, fy, out, clamped)
+        return _unpack(out, clamped, shape)

@@ -14,10 +14,10 @@ import numpy as np
 
 from agility_sim.aircraft import Aircraft
 from agility_sim.events import EventKind
-from agility_sim.maneuvers.laws import Context
+from agility_sim.maneuvers import pilot
 from agility_sim.maneuvers.library import Maneuver
-from agility_sim.sim import Outputs, Simulation, end_reason
-from agility_sim.state import FLAG_ENDED, Commands, Design, SimState, make_commands
+from agility_sim.sim import N_OUTPUTS, Outputs, Simulation, end_reason
+from agility_sim.state import Commands, Design, SimState
 from agility_sim.units import FT_M, LBF_N
 
 
@@ -33,107 +33,103 @@ class Event(NamedTuple):
     reason: str
 
 
-def _where(mask, new: Outputs, old: Outputs) -> Outputs:
-    return Outputs(*(np.where(mask, a, b) for a, b in zip(new, old, strict=True)))
+def pack_outputs(out: Outputs) -> np.ndarray:
+    """Outputs as one (28, N) float array, the compiled pilot's input."""
+    n = int(np.size(out.time_s))
+    try:
+        packed = np.array(out, dtype=float)
+    except ValueError:  # fields of different shapes: broadcast them
+        packed = np.array(np.broadcast_arrays(*(np.asarray(v, float) for v in out)))
+    return np.ascontiguousarray(packed.reshape(N_OUTPUTS, n))
+
+
+def _commands(cmd: np.ndarray, shape: tuple[int, ...]) -> Commands:
+    rows = [cmd[k].reshape(shape) for k in range(7)]
+    for k in (0, 2, 4):  # the modes
+        rows[k] = rows[k].astype(np.int64)
+    return Commands(*rows)
 
 
 class ManeuverRunner:
-    """The pilot: turns the state stream into commands and events, segment by segment."""
+    """The pilot: turns the state stream into commands and events, segment by segment.
+
+    The laws and triggers run in the compiled pilot (agility_sim.maneuvers.pilot); this
+    class holds each aircraft's pilot state between steps.
+    """
 
     def __init__(self, maneuver: Maneuver, dt_s: float) -> None:
         self.maneuver = maneuver
         self.dt_s = dt_s
-        self.segment: np.ndarray | None = None
-        self.done: np.ndarray | None = None
-        self.ctx: Context | None = None
+        self.program = pilot.program(maneuver.segments)
+        self.shape: tuple[int, ...] = ()
         self.cmd: Commands | None = None
+        self.row = 0
+        self._state: dict[str, np.ndarray] = {}
+
+    @property
+    def segment(self) -> np.ndarray:
+        """Index of the segment each aircraft flies."""
+        return self._state["segment"].reshape(self.shape)
+
+    @property
+    def done(self) -> np.ndarray:
+        """Whether each aircraft's maneuver has ended (END or ABORT)."""
+        return self._state["done"].reshape(self.shape)
 
     def start(self, out: Outputs) -> list[Event]:
         """Begin at the state ``out`` (maneuver start, step 0)."""
-        shape = np.shape(out.time_s)
-        self.segment = np.zeros(shape, dtype=np.int64)
-        self.done = np.zeros(shape, dtype=bool)
-        self.ctx = Context(start=out, segment_start=out,
-                           command_bank_rad=np.asarray(out.bank_angle_rad, float).copy(),
-                           dt_s=self.dt_s)
+        self.shape = np.shape(out.time_s)
+        o = pack_outputs(out)
+        n = o.shape[1]
+        leaves, segments = self.program[2].shape[0], self.program[1].shape[0]
+        self._state = dict(
+            start=o.copy(), seg0=o.copy(), prev=o.copy(),
+            segment=np.zeros(n, dtype=np.int64), done=np.zeros(n, dtype=bool),
+            timers=np.zeros((leaves, n)), memory=np.full((segments, n), np.inf),
+            command_bank=o[pilot.O_BANK].copy(),
+        )
+        self.row = 0
         first = self.maneuver.segments[0].name
-        return [self._event(out, i, first, EventKind.START, "maneuver started")
-                for i in range(int(np.prod(shape)))]
-
-    def _event(self, out: Outputs, i: int, phase: str, kind: int, reason: str) -> Event:
-        step = int(np.ravel(np.round(out.time_s / self.dt_s))[i])
-        return Event(step, float(np.ravel(out.time_s)[i]), i, self.maneuver.name, phase,
-                     int(kind), reason)
+        times = o[pilot.O_T]
+        return [Event(int(np.round(times[i] / self.dt_s)), float(times[i]), i,
+                      self.maneuver.name, first, int(EventKind.START), "maneuver started")
+                for i in range(n)]
 
     def update(self, out: Outputs) -> tuple[Commands, list[Event]]:
         """Check triggers at ``out``, move on segments, and return the next commands."""
+        o = pack_outputs(out)
+        n = o.shape[1]
+        st = self._state
+        cmd = np.empty((7, n))
+        records = np.empty((2 * n + 1, pilot.EVENT_COLUMNS), dtype=np.int64)
+        n_ev = pilot.pilot_step(self.program, o, st["start"], st["seg0"], st["prev"],
+                                self.row > 0, st["segment"], st["done"], st["timers"],
+                                st["memory"], st["command_bank"], cmd, self.dt_s,
+                                float(self.maneuver.params["max_time_s"]), self.row, records,
+                                0)
+        st["prev"][...] = o
+        self.row += 1
+        self.cmd = _commands(cmd, self.shape)
+        return self.cmd, self.events(records[:n_ev], lambda r, i: o[pilot.O_T, i])
+
+    def events(self, records: np.ndarray, time_of) -> list[Event]:
+        """Events of pilot records, in a batch's order; ``time_of(row, i)`` gives the time
+        of aircraft ``i`` at history row ``row``."""
         segs = self.maneuver.segments
-        ctx = self.ctx
-        events: list[Event] = []
-        ended = ((np.asarray(out.flags) & FLAG_ENDED) != 0) & ~self.done
-        for i in np.flatnonzero(np.ravel(ended)):
-            phase = segs[int(np.ravel(self.segment)[i])].name
-            events.append(self._event(out, i, phase, EventKind.ABORT,
-                                      end_reason(int(np.ravel(out.flags)[i]))))
-        timeout = (out.time_s - ctx.start.time_s >= self.maneuver.params["max_time_s"] - 1e-9)
-        timeout = timeout & ~self.done & ~ended
-        for i in np.flatnonzero(np.ravel(timeout)):
-            phase = segs[int(np.ravel(self.segment)[i])].name
-            events.append(self._event(out, i, phase, EventKind.ABORT, "time limit reached"))
-        self.done = self.done | ended | timeout
-
-        # Each aircraft makes at most one transition per step (its events stay ordered), and
-        # every aircraft's triggers are checked every step, whatever segment the others fly:
-        # a batch behaves exactly as its members flown one by one.
-        segment_now = self.segment.copy()
-        for j, seg in enumerate(segs):
-            # A segment runs at least one step, so its own commands are in force first.
-            mask = (segment_now == j) & ~self.done & (out.time_s > ctx.segment_start.time_s)
-            if not mask.any():
-                continue
-            before = dict(ctx.timers)
-            fired = seg.until(out, ctx) & mask
-            # Hold timers advance only for the aircraft that fly this segment.
-            for key, t in ctx.timers.items():
-                ctx.timers[key] = np.where(mask, t, before.get(key, 0.0))
-            if not fired.any():
-                continue
-            for i in np.flatnonzero(np.ravel(fired)):
-                reason = seg.until.describe()
-                if seg.capture:
-                    events.append(self._event(out, i, seg.name, EventKind.CAPTURE, reason))
-                if j + 1 < len(segs):
-                    events.append(self._event(out, i, segs[j + 1].name, EventKind.PHASE, reason))
-                else:
-                    events.append(self._event(out, i, seg.name, EventKind.END, reason))
-            last = fired & (j + 1 >= len(segs))
-            self.done = self.done | last
-            self.segment = np.where(fired & ~last, j + 1, self.segment)
-            ctx.segment_start = _where(fired, out, ctx.segment_start)
-            # A new segment starts its hold timers afresh.
-            for key in list(ctx.timers):
-                ctx.timers[key] = np.where(fired, 0.0, ctx.timers[key])
-        self.cmd = self._commands(out)
-        ctx.previous = out
-        return self.cmd, events
-
-    def _commands(self, out: Outputs) -> Commands:
-        shape = np.shape(out.time_s)
-        cmd = make_commands(shape)
-        fields = {k: np.array(v) for k, v in cmd._asdict().items()}
-        ctx = self.ctx
-        for j, seg in enumerate(self.maneuver.segments):
-            mask = self.segment == j
-            if not mask.any():
-                continue
-            for prefix, law in (("roll", seg.roll), ("normal", seg.normal), ("power", seg.power)):
-                mode, value = law(out, ctx)
-                fields[prefix + "_mode"] = np.where(mask, mode, fields[prefix + "_mode"])
-                fields[prefix + "_value"] = np.where(mask, value, fields[prefix + "_value"])
-            fields["speedbrake"] = np.where(mask, seg.speedbrake, fields["speedbrake"])
-        ctx.command_bank_rad = np.where(fields["roll_mode"] == 0, fields["roll_value"],
-                                        out.bank_angle_rad)
-        return Commands(**{k: fields[k].astype(v.dtype) for k, v in cmd._asdict().items()})
+        order = np.lexsort(records[:, 4::-1].T) if len(records) else []
+        result = []
+        for r in records[order]:
+            row, _, seg, i, _, kind, phase, reason, flags = (int(v) for v in r)
+            if reason == pilot.REASON_FLAGS:
+                text = end_reason(flags)
+            elif reason == pilot.REASON_TIME:
+                text = "time limit reached"
+            else:
+                text = segs[seg].until.describe()
+            t = float(time_of(row, i))
+            result.append(Event(int(np.round(t / self.dt_s)), t, i, self.maneuver.name,
+                                segs[phase].name, kind, text))
+        return result
 
 
 # ---- the headless executive ------------------------------------------------------------
@@ -211,36 +207,60 @@ class FlightRun:
         return [e for e in self.events if e.index == i]
 
 
+def _chunk_rows(n: int) -> int:
+    """History rows per compiled stretch: about 32 MB of outputs, 16..1024 rows."""
+    return int(min(1024, max(16, (32 << 20) // (8 * N_OUTPUTS * n))))
+
+
 def fly(maneuver: Maneuver, aircraft: Aircraft, dt_s: float = 0.01, mach=None,
         altitude_ft=None, design: Design | None = None, progress=None,
         weight_lb=None) -> FlightRun:
     """Fly ``maneuver`` with the core alone (one aircraft, or a batch over mach, altitude,
-    design scales and weight; see :func:`setup`)."""
+    design scales and weight; see :func:`setup`). Pilot, step and outputs run compiled, a
+    stretch of steps per call; an aircraft whose maneuver has ended is no longer stepped
+    (its history rows after its end step repeat its last outputs)."""
     sim, state = setup(maneuver, aircraft, dt_s, mach, altitude_ft, design, weight_lb)
+    shape = np.shape(state.time_s)
     runner = ManeuverRunner(maneuver, dt_s)
     out = sim.outputs(state)
     events = runner.start(out)
-    rows: list[Outputs] = [out]
+    st = runner._state
+    o = pack_outputs(out)
+    n = o.shape[1]
+    s = np.array(sim.packed_state(state), dtype=float)
+    design_p = sim.packed_design(shape)
     max_steps = int(math.ceil(maneuver.params["max_time_s"] / dt_s)) + 1
-    end_step = np.full(np.shape(state.time_s), -1, dtype=np.int64)
-    for k in range(max_steps + 1):
-        cmd, ev = runner.update(out)
-        events.extend(ev)
-        end_step = np.where(runner.done & (end_step < 0), k, end_step)
-        if runner.done.all():
-            break
-        state = sim.step(state, cmd)
-        out = sim.outputs(state)
-        rows.append(out)
+    end_step = np.full(n, -1, dtype=np.int64)
+    cmd = np.empty((7, n))
+    scratch = np.empty_like(s)
+    records = np.empty((max(4096, 8 * n), pilot.EVENT_COLUMNS), dtype=np.int64)
+    kept: list[np.ndarray] = []
+    chunks = [o.copy()[None]]
+    k, finished = 0, False
+    while not finished:
+        hist = np.empty((_chunk_rows(n), N_OUTPUTS, n))
+        k_next, finished, n_ev = pilot.fly_chunk(
+            sim.model, design_p, sim.dt_s, runner.program, s, o, st["start"], st["seg0"],
+            st["prev"], st["segment"], st["done"], st["timers"], st["memory"],
+            st["command_bank"], cmd, float(maneuver.params["max_time_s"]), end_step, hist, k,
+            max_steps, records, 0, scratch)
+        chunks.append(hist[:k_next - k])
+        kept.append(records[:n_ev].copy())
+        k = k_next
         if progress is not None:
-            progress(k, max_steps)
+            progress(min(k, max_steps), max_steps)
+    rows = np.concatenate(chunks)
     end_step = np.where(end_step < 0, len(rows) - 1, end_step)
-    history = {f: np.stack([getattr(r, f) for r in rows]) for f in Outputs._fields}
-    completed = np.zeros(end_step.size, dtype=bool)
-    reasons = [""] * end_step.size
+    times = rows[:, pilot.O_T, :]
+    events += runner.events(np.concatenate(kept), lambda r, i: times[r, i])
+    history = {f: rows[:, j, :].reshape((len(rows),) + shape)
+               for j, f in enumerate(Outputs._fields)}
+    history["flags"] = history["flags"].astype(np.uint32)
+    completed = np.zeros(n, dtype=bool)
+    reasons = [""] * n
     for e in events:
         if e.event in (EventKind.END, EventKind.ABORT):
             completed[e.index] = e.event == EventKind.END
             reasons[e.index] = e.reason
-    return FlightRun(maneuver, aircraft, dt_s, history, events, end_step,
-                     completed.reshape(end_step.shape), reasons)
+    return FlightRun(maneuver, aircraft, dt_s, history, events, end_step.reshape(shape),
+                     completed.reshape(shape), reasons)

@@ -1,0 +1,52 @@
+"""Compile every kernel of the core into the on-disk cache (agility_sim.jit).
+
+``make setup`` runs it once after the install, so that no later command, test or graph node
+pays for the compilation (a minute or more; every process loads the cache in a fraction of
+a second instead). Run by hand: ``python -m agility_sim.warmup``.
+"""
+
+from __future__ import annotations
+
+import sys
+import time
+
+import numpy as np
+
+
+def warm() -> float:
+    """Call every kernel once, for one aircraft and a batch; return the wall time [s]."""
+    from agility_sim import aerodynamics, atmosphere, eom, propulsion
+    from agility_sim.aircraft import load_aircraft
+    from agility_sim.maneuvers import build_maneuver, fly
+    from agility_sim.sim import PARALLEL_MIN_AIRCRAFT, Simulation
+    from agility_sim.state import make_commands
+
+    t0 = time.perf_counter()
+    ac = load_aircraft("f99a")
+    man = build_maneuver("combat_cycle", {"max_time_s": 0.1})
+    fly(man, ac)
+    fly(man, ac, mach=np.array([0.4, 0.5]), altitude_ft=np.array([1e4, 1e4]))
+    sim = Simulation(ac)
+    for shape in ((), (2,), (PARALLEL_MIN_AIRCRAFT,)):
+        state = sim.initial_state(np.full(shape, 3000.0), np.full(shape, 0.5))
+        sim.outputs(sim.step(state, make_commands(shape)))
+    h, m = np.array([3000.0]), np.array([0.5])
+    atmosphere.atmosphere(h)
+    atmosphere.calibrated_airspeed(m, atmosphere.static_pressure_pa(h))
+    t, _, _ = propulsion.thrust(ac, h, m, 1.0)
+    aerodynamics.trim_normal(ac, 1e4, m, 2.0, ac.weight_n, 0.0, ac.wing_area_m2, t)
+    aerodynamics.state_limits(ac, 5.0, t, ac.weight_n, 1e6)
+    eom.derivatives(200.0, 0.0, 0.0, 1e5, 0.0, 1.0, 1e4, 1e4, 0.05, 1.0)
+    ac.roll_rate_max_rad_s(1.0, m)
+    return time.perf_counter() - t0
+
+
+def main() -> int:
+    from agility_sim.jit import CACHE_DIR
+
+    print(f"agility: kernels ready in {warm():.1f} s ({CACHE_DIR})")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
