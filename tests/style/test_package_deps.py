@@ -16,7 +16,8 @@ SRC = ROOT / "ros2_ws" / "src"
 PACKAGES = ("agility_sim", "agility_metrics", "agility_graph")
 #: import name -> rosdep key
 KEYS = {
-    "numpy": "python3-numpy", "scipy": "python3-scipy", "yaml": "python3-yaml",
+    "numpy": "python3-numpy", "numba": "python3-numba", "scipy": "python3-scipy",
+    "yaml": "python3-yaml",
     "matplotlib": "python3-matplotlib", "tqdm": "python3-tqdm", "lz4": "python3-lz4",
     "ambiance": "python3-ambiance-pip", "rosbags": "python3-rosbags-pip",
     "mcap": "python3-mcap-pip", "pyarrow": "python3-pyarrow-pip",
