@@ -11,11 +11,12 @@ import pathlib
 from dataclasses import dataclass
 
 import numpy as np
-import yaml
 
 from agility_sim.errors import AircraftFileError, UnknownNameError
+from agility_sim.input_files import MAX_YAML_BYTES, InputFileError, read_text
 from agility_sim.tables import Table1D, Table2D
 from agility_sim.units import TO_SI, UNIT_KINDS
+from agility_sim.yaml_doc import YamlError, load_yaml
 
 #: Order of the stacked aerodynamic tables (all against Mach).
 AERO_FIELDS = ("lift_curve_slope", "cl_max", "cd0", "induced_drag_factor", "speedbrake_cd")
@@ -195,18 +196,24 @@ def load_aircraft(name_or_path: str) -> Aircraft:
         path = candidate
     source = str(path)
     try:
-        text = path.read_text()
-    except OSError as exc:
-        raise AircraftFileError(source, "<file>", f"cannot read: {exc.strerror}") from None
-    except UnicodeDecodeError:
-        raise AircraftFileError(source, "<file>", "not a text (UTF-8) file") from None
-    try:
-        data = yaml.safe_load(text)
-    except yaml.YAMLError as exc:
-        mark = getattr(exc, "problem_mark", None)
-        where = f"line {mark.line + 1}" if mark else "?"
-        raise AircraftFileError(source, "<yaml>", f"not valid YAML ({where})") from None
+        text = read_text(path, "aircraft file", MAX_YAML_BYTES)
+    except InputFileError as exc:
+        raise AircraftFileError(source, "<file>", exc.problem) from None
+    data = parse_aircraft_yaml(text, source)
     return parse_aircraft(data, source, text)
+
+
+def parse_aircraft_yaml(text: str, source: str) -> object:
+    """The parsed YAML of an aircraft file (AircraftFileError naming the line if refused)."""
+    try:
+        return load_yaml(text, source)
+    except YamlError as exc:
+        raise AircraftFileError(source, "<yaml>", exc.problem) from None
+
+
+def aircraft_from_text(text: str, source: str) -> Aircraft:
+    """An aircraft from a file's content (e.g. the copy recorded in a bag)."""
+    return parse_aircraft(parse_aircraft_yaml(text, source), source, text)
 
 
 def parse_aircraft(data: object, source: str, text: str = "") -> Aircraft:

@@ -8,10 +8,8 @@ import json
 import math
 from typing import NamedTuple
 
-import yaml
-
 from agility_sim import __version__
-from agility_sim.aircraft import Aircraft, parse_aircraft
+from agility_sim.aircraft import Aircraft, aircraft_from_text
 from agility_sim.maneuvers.library import Maneuver, build_maneuver
 
 
@@ -77,7 +75,7 @@ def run_info(aircraft: Aircraft, card: list[CardEntry], dt_s: float, mode: str,
 def aircraft_from_info(info: dict) -> Aircraft:
     """The aircraft model recorded in a run description (from the file's content)."""
     a = info["aircraft"]
-    return parse_aircraft(yaml.safe_load(a["text"]), a.get("source", "<run_info>"), a["text"])
+    return aircraft_from_text(a["text"], a.get("source", "<run_info>"))
 
 
 def card_from_info(info: dict) -> list[CardEntry]:

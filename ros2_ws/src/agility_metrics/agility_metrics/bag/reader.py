@@ -71,15 +71,26 @@ class Bag:
 
 
 def _find_mcap(path: Path) -> Path:
-    if path.is_file():
-        return path
+    if not path.is_dir():
+        return _regular(path)
     files = sorted(path.glob("*.mcap"))
     if not files:
         if (path / "metadata.yaml").exists():
             raise NotABagError(path, "not an MCAP bag (storage is not mcap, or its file is "
                                      "missing)")
         raise NotABagError(path, "not a rosbag2 directory (no metadata.yaml and no .mcap file)")
-    return files[0]
+    return _regular(files[0])
+
+
+def _regular(f: Path) -> Path:
+    """``f`` if it is a regular file; a FIFO or device is refused before it is opened."""
+    from agility_sim.input_files import InputFileError, check_regular_file
+
+    try:
+        check_regular_file(f, "bag file")
+    except InputFileError as exc:
+        raise NotABagError(f, exc.problem) from None
+    return f
 
 
 def _has_footer(mcap: Path) -> bool:

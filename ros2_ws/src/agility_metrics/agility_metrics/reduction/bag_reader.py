@@ -19,6 +19,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
+from agility_sim.input_files import InputFileError, check_regular_file
 
 from agility_metrics.reduction.cdr import Columns, decode_columns, field_kinds, resolve
 from agility_metrics.reduction.mcap_scan import MAGIC as MCAP_MAGIC
@@ -108,6 +109,11 @@ def read_bag(path: str | Path, topics: set[str] | None = None) -> BagContent:
         files = [p]
     schemas: dict[str, tuple[str, str]] = {}  # type name -> (encoding, text)
     for f in files:
+        try:
+            check_regular_file(f, "bag file")
+        except InputFileError as exc:
+            bag.issues.append(f"{f.name}: {exc.problem}")
+            continue
         try:
             with open(f, "rb") as fh:
                 data = fh.read()

@@ -29,12 +29,15 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from pathlib import Path
 
-import yaml
 from agility_sim.channels import CHANNELS, TIME
+from agility_sim.errors import AgilityError
+from agility_sim.input_files import MAX_YAML_BYTES, read_text
+from agility_sim.yaml_doc import load_yaml
 
 from agility_metrics.bag import topics
 from agility_metrics.reduction.errors import ChannelMapError
-from agility_metrics.reduction.units import Unit, unit
+from agility_metrics.reduction.plausibility import implausible
+from agility_metrics.reduction.units import Unit, known_units, unit
 
 STATE_TYPE = "agility_msgs/msg/AircraftState"
 EVENT_TYPE = "agility_msgs/msg/ManeuverEvent"
@@ -130,7 +133,7 @@ def _source(origin: str, channel: str, spec) -> Source:
     topic = spec.get("topic")
     if topic is not None and not isinstance(topic, str):
         raise _fail(origin, where + ".topic", "expected a topic name")
-    u = unit(spec["units"], f"{origin}: {where}.units") if "units" in spec else Unit(
+    u = _unit_of(origin, channel, where, spec["units"]) if "units" in spec else Unit(
         1.0, 0.0, CHANNELS[channel].units)
     rng = spec.get("range")
     if rng is not None:
@@ -140,10 +143,24 @@ def _source(origin: str, channel: str, spec) -> Source:
                _number(origin, where + ".range", rng[1]))
         if rng[0] == rng[1]:
             raise _fail(origin, where + ".range", "the two ends must differ")
-    return Source(channel, fld, topic, u,
-                  _number(origin, where + ".scale", spec.get("scale", 1.0)),
+    scale = _number(origin, where + ".scale", spec.get("scale", 1.0))
+    if scale == 0.0:
+        raise _fail(origin, where + ".scale", "must not be 0 (it would erase the channel); "
+                    "allowed: any finite non-zero number")
+    return Source(channel, fld, topic, u, scale,
                   _number(origin, where + ".offset", spec.get("offset", 0.0)), rng,
                   bool(spec.get("unwrap", channel == "heading_rad")), "units" in spec)
+
+
+def _unit_of(origin: str, channel: str, where: str, name) -> Unit:
+    """The unit ``name`` of a channel, refused unless it measures the channel's dimension."""
+    u = unit(name, f"{origin}: {where}.units")
+    si = CHANNELS[channel].units
+    if u.si != si:
+        fits = ", ".join(k for k in known_units() if unit(k).si == si)
+        raise _fail(origin, where + ".units", f"{name!r} measures {u.si}, but {channel} is in "
+                    f"{si}; allowed: {fits}")
+    return u
 
 
 def _time(origin: str, spec) -> TimeSource:
@@ -182,15 +199,22 @@ def parse_channel_map(doc, origin: str) -> ChannelMap:
                         + ", ".join(CHANNELS))
         sources[name] = _source(origin, name, spec)
     consts = {}
-    for name, spec in (doc.get("constants") or {}).items():
+    constants = doc.get("constants") or {}
+    if not isinstance(constants, dict):
+        raise _fail(origin, "constants", "expected a mapping of channel: value")
+    for name, spec in constants.items():
         if name not in CHANNELS:
             raise _fail(origin, f"constants.{name}", "unknown channel")
         if isinstance(spec, dict):
-            u = unit(spec.get("units", CHANNELS[name].units), f"{origin}: constants.{name}.units")
+            u = _unit_of(origin, name, f"constants.{name}",
+                         spec.get("units", CHANNELS[name].units))
             consts[name] = _number(origin, f"constants.{name}.value", spec.get("value")) * \
                 u.scale + u.offset
         else:
             consts[name] = _number(origin, f"constants.{name}", spec)
+        problem = implausible(name, consts[name])
+        if problem:
+            raise _fail(origin, f"constants.{name}", problem)
     topics = {s.topic for s in sources.values()}
     if None in topics and len(topics) > 1:
         raise _fail(origin, "channels", "mixes CSV columns and bag topics")
@@ -217,17 +241,9 @@ def load_channel_map(path: str | Path) -> ChannelMap:
     """Load and validate a channel-map YAML file (one-line ChannelMapError if malformed)."""
     p = Path(path)
     try:
-        text = p.read_text()
-    except OSError as exc:
-        raise ChannelMapError(f"{p}: cannot read channel map: {exc.strerror}") from None
-    except UnicodeDecodeError:
-        raise ChannelMapError(f"{p}: channel map is not text") from None
-    try:
-        doc = yaml.safe_load(text)
-    except yaml.YAMLError as exc:
-        mark = getattr(exc, "problem_mark", None)
-        at = f" at line {mark.line + 1}" if mark else ""
-        raise ChannelMapError(f"{p}: not valid YAML{at}") from None
+        doc = load_yaml(read_text(p, "channel map", MAX_YAML_BYTES), str(p))
+    except AgilityError as exc:  # InputFileError, YamlError: one line naming the file
+        raise ChannelMapError(str(exc)) from None
     return parse_channel_map(doc, str(p))
 
 

@@ -14,6 +14,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
+from agility_sim.input_files import MAX_CSV_BYTES, InputFileError, read_bytes
 
 from agility_metrics.reduction.errors import UnreadableError
 
@@ -54,9 +55,9 @@ def read_csv(path: str | Path, data: bytes | None = None) -> CsvTable:
     p = Path(path)
     if data is None:
         try:
-            data = p.read_bytes()
-        except OSError as exc:
-            raise UnreadableError(f"{p}: cannot read: {exc.strerror}") from None
+            data = read_bytes(p, "CSV file", MAX_CSV_BYTES)
+        except InputFileError as exc:
+            raise UnreadableError(str(exc)) from None
     if not data.strip():
         raise UnreadableError(f"{p}: empty file")
     if b"\x00" in data[:65536]:

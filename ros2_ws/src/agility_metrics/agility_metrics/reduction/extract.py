@@ -15,6 +15,7 @@ from pathlib import Path
 import numpy as np
 from agility_sim.channels import TIME
 from agility_sim.events import event_name
+from agility_sim.input_files import InputFileError, check_regular_file
 
 from agility_metrics.bag import topics
 from agility_metrics.reduction import bag_reader
@@ -54,6 +55,11 @@ def extract(path: str | Path, cmap: ChannelMap | None = None) -> Extracted:
     p = Path(path)
     if not p.exists():
         raise UnreadableError(f"{p}: no such file or directory")
+    if not p.is_dir():  # a FIFO or device would block or stream forever: refused unopened
+        try:
+            check_regular_file(p, "input")
+        except InputFileError as exc:
+            raise UnreadableError(str(exc)) from None
     if bag_reader.is_bag_path(p):
         return _from_bag(p, cmap)
     table = read_csv(p)

@@ -25,6 +25,7 @@ from agility_metrics.reduction.derive import Conditioning, Notes, derive, smooth
 from agility_metrics.reduction.detect import TestPoint, Thresholds, detect
 from agility_metrics.reduction.errors import ReductionError, UnreadableError
 from agility_metrics.reduction.extract import Extracted, extract
+from agility_metrics.reduction.plausibility import limits_text
 from agility_metrics.reduction.timeseries import (
     Quality,
     Series,
@@ -135,11 +136,9 @@ def _recorded_aircraft(ex: Extracted, res: InputResult):
     if not isinstance(a, dict) or not isinstance(a.get("text"), str):
         return None
     try:
-        import yaml
-        from agility_sim.aircraft import parse_aircraft
+        from agility_sim.aircraft import aircraft_from_text
 
-        ac = parse_aircraft(yaml.safe_load(a["text"]), str(a.get("source", "<run info>")),
-                            a["text"])
+        ac = aircraft_from_text(a["text"], str(a.get("source", "<run info>")))
     except Exception as exc:  # noqa: BLE001 - a bad recorded model falls back to the default
         res.issues.append(f"recorded aircraft model unusable ({type(exc).__name__}); "
                           "using f99a")
@@ -149,7 +148,7 @@ def _recorded_aircraft(ex: Extracted, res: InputResult):
 
 
 def _history(ex: Extracted, q: Quality) -> dict[str, np.ndarray]:
-    cleaned = {k: clean_series(s, q) for k, s in ex.series.items()}
+    cleaned = {k: clean_series(s, q, k) for k, s in ex.series.items()}
     if ex.record_time is not None:
         cleaned[RECORD_TIME] = clean_series(ex.record_time, Quality())
     required = [g[0] for g in REQUIRED if g[0] in cleaned]
@@ -158,8 +157,11 @@ def _history(ex: Extracted, q: Quality) -> dict[str, np.ndarray]:
     if not h or missing:
         what = " or ".join(missing[0]) if missing else "any channel"
         have = ", ".join(sorted(k for k in ex.series)) or "none"
+        bad = [f"{k}: {n} samples outside {limits_text(k)}" for k, n in
+               sorted(q.implausible.items()) if not missing or k in missing[0]]
+        why = f"; physically impossible samples excluded ({'; '.join(bad)})" if bad else ""
         raise UnreadableError(f"{ex.path}: cannot reduce: no usable {what} "
-                              f"(channels read: {have})")
+                              f"(channels read: {have}){why}")
     return h
 
 
@@ -273,6 +275,9 @@ def _quality_issues(q: Quality, issues: list[str], limit: float) -> None:
         issues.append(f"{q.duplicates} duplicated time stamps (first kept{extra})")
     if q.nonfinite:
         issues.append(f"{q.nonfinite} non-finite samples dropped")
+    for name, n in sorted(q.implausible.items()):
+        issues.append(f"{n} samples of {name} are physically impossible (outside "
+                      f"{limits_text(name)}); excluded")
     for a, b in q.gaps:
         kind = "record break" if b - a > limit else "data gap"
         issues.append(f"{kind}: no data {a:.3f}-{b:.3f} s ({b - a:.3f} s)")

@@ -25,6 +25,8 @@ import numpy as np
 from agility_sim.channels import CHANNELS, TIME
 from agility_sim.units import G0_MPS2 as _G
 
+from agility_metrics.reduction.plausibility import LIMITS, plausible
+
 GAP_MIN_S = 0.1
 GAP_MIN_SAMPLES = 3.0
 SPLIT_MIN_S = 2.0
@@ -49,6 +51,8 @@ class Quality:
     conflicting_duplicates: int = 0
     out_of_order: int = 0
     nonfinite: int = 0
+    #: channel -> samples excluded as physically impossible (plausibility.LIMITS)
+    implausible: dict[str, int] = field(default_factory=dict)
     gaps: list[tuple[float, float]] = field(default_factory=list)  #: [start, end] s
     rate_hz: float = float("nan")  #: rate of the grid
     channel_rate_hz: dict[str, float] = field(default_factory=dict)
@@ -62,13 +66,19 @@ def _median_dt(t: np.ndarray) -> float:
     return float(np.median(d)) if d.size else float("nan")
 
 
-def clean_series(s: Series, q: Quality) -> Series:
-    """Finite, time-ordered, de-duplicated samples of one channel (bookkeeping in ``q``)."""
+def clean_series(s: Series, q: Quality, name: str = "") -> Series:
+    """Finite, physically possible, time-ordered, de-duplicated samples of channel ``name``
+    (bookkeeping in ``q``)."""
     t = np.asarray(s.t, float)
     v = np.asarray(s.v, float)
     ok = np.isfinite(t) & np.isfinite(v)
     q.nonfinite += int((~ok).sum())
     t, v = t[ok], v[ok]
+    if name in LIMITS:
+        possible = plausible(name, v)
+        if not possible.all():
+            q.implausible[name] = q.implausible.get(name, 0) + int((~possible).sum())
+            t, v = t[possible], v[possible]
     back = int((np.diff(t) < 0).sum())
     if back:
         q.out_of_order += back

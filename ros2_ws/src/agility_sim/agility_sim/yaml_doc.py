@@ -1,0 +1,119 @@
+"""The one YAML loader of the project's user files (aircraft files, channel maps, specs).
+
+Safe (plain data only: no Python tags), strict where YAML's defaults lie quietly:
+
+- a key given twice in one mapping is an error naming both lines (YAML requires unique keys;
+  PyYAML would let the last one win);
+- nesting deeper than :data:`MAX_DEPTH`, more than :data:`MAX_ALIASES` aliases and an alias
+  inside its own anchor are errors (no recursion overflow, no alias bombs, no cycles).
+
+Every problem is one :class:`YamlError` line with its line number.
+"""
+
+from __future__ import annotations
+
+import yaml
+from yaml.constructor import ConstructorError
+from yaml.events import AliasEvent
+from yaml.nodes import MappingNode
+
+from agility_sim.errors import AgilityError
+
+MAX_DEPTH = 50  #: deepest nesting of collections accepted
+MAX_ALIASES = 1000  #: most alias (``*name``) uses accepted in one document
+_MERGE = "tag:yaml.org,2002:merge"
+
+
+class YamlError(AgilityError):
+    """A YAML document that is not accepted: ``problem`` says what and where."""
+
+    def __init__(self, source: str, problem: str) -> None:
+        super().__init__(f"{source}: {problem}")
+        self.source = source
+        self.problem = problem
+
+
+class _Limit(Exception):
+    def __init__(self, problem: str) -> None:
+        super().__init__(problem)
+        self.problem = problem
+
+
+class StrictLoader(yaml.SafeLoader):
+    """SafeLoader that refuses duplicate keys, deep nesting and alias floods."""
+
+    def __init__(self, stream) -> None:
+        super().__init__(stream)
+        self._depth = 0
+        self._aliases = 0
+        self._open: set[str] = set()  # anchors of the collections being composed
+
+    def compose_node(self, parent, index):
+        if self.check_event(AliasEvent):
+            event = self.peek_event()
+            self._aliases += 1
+            if self._aliases > MAX_ALIASES:
+                raise _Limit(f"more than {MAX_ALIASES} aliases (line {event.start_mark.line + 1})")
+            if event.anchor in self._open:
+                raise _Limit(f"alias *{event.anchor} inside its own anchor "
+                             f"(line {event.start_mark.line + 1}); cycles are not allowed")
+            return super().compose_node(parent, index)
+        event = self.peek_event()
+        anchor = getattr(event, "anchor", None)
+        self._depth += 1
+        if anchor:
+            self._open.add(anchor)
+        try:
+            if self._depth > MAX_DEPTH:
+                raise _Limit(f"nested deeper than {MAX_DEPTH} levels "
+                             f"(line {event.start_mark.line + 1})")
+            return super().compose_node(parent, index)
+        finally:
+            self._depth -= 1
+            self._open.discard(anchor)
+
+    def construct_mapping(self, node, deep=False):
+        if isinstance(node, MappingNode):
+            seen: dict[object, int] = {}
+            for key_node, _ in node.value:
+                if key_node.tag == _MERGE:
+                    continue
+                key = self.construct_object(key_node, deep=True)
+                line = key_node.start_mark.line + 1
+                try:
+                    first = seen.get(key)
+                    seen.setdefault(key, line)
+                except TypeError:  # unhashable: the base constructor says so
+                    continue
+                if first is not None:
+                    where = f"twice on line {line}" if first == line else \
+                        f"at lines {first} and {line}"
+                    raise _Limit(f"duplicate key {key!r} {where}; each key may appear once")
+        return super().construct_mapping(node, deep)
+
+
+def _where(exc: yaml.YAMLError) -> str:
+    mark = getattr(exc, "problem_mark", None) or getattr(exc, "context_mark", None)
+    return f" (line {mark.line + 1})" if mark else ""
+
+
+def load_yaml(text: str, source: str) -> object:
+    """Parse one YAML document; YamlError (one line) on anything not accepted."""
+    loader = StrictLoader(text)
+    try:
+        return loader.get_single_data()
+    except _Limit as exc:
+        raise YamlError(source, exc.problem) from None
+    except ConstructorError as exc:
+        problem = (exc.problem or "cannot be read").split("\n")[0]
+        raise YamlError(source, f"not accepted YAML: {problem}{_where(exc)}") from None
+    except yaml.YAMLError as exc:
+        problem = (getattr(exc, "problem", None) or "syntax error").split("\n")[0]
+        raise YamlError(source, f"not valid YAML: {problem}{_where(exc)}") from None
+    except RecursionError:  # belt and braces: the depth limit comes first
+        raise YamlError(source, f"nested deeper than {MAX_DEPTH} levels") from None
+    finally:
+        loader.dispose()
+
+
+__all__ = ["MAX_ALIASES", "MAX_DEPTH", "StrictLoader", "YamlError", "load_yaml"]
