@@ -5,7 +5,10 @@ from __future__ import annotations
 import argparse
 import math
 import os
+import re
 import sys
+import tempfile
+from pathlib import Path
 
 from agility_metrics.jsonio import dumps
 from agility_sim.aircraft import Aircraft, load_aircraft
@@ -15,8 +18,20 @@ from agility_sim.units import FT_M
 ALT_FT_RANGE = (0.0, 60000.0)
 
 
+#: What argparse must take as a negative number (a value), not an option: any float
+#: literal with a minus sign, exponents and -inf/-nan included (argparse's own pattern
+#: misses ``-1e6``, so ``--alt-ft -1e6`` would fail as "expected one argument").
+NEGATIVE_NUMBER = re.compile(r"^-(\d+\.?\d*|\.\d+)([eE][-+]?\d+)?$|^-(inf|infinity|nan)$",
+                             re.IGNORECASE)
+
+
 class OneLineParser(argparse.ArgumentParser):
-    """An ArgumentParser whose usage errors are one line with exit code 2."""
+    """An ArgumentParser whose usage errors are one line with exit code 2, and which takes
+    every negative number as a value."""
+
+    def __init__(self, *args, **kwargs) -> None:
+        super().__init__(*args, **kwargs)
+        self._negative_number_matcher = NEGATIVE_NUMBER
 
     def error(self, message: str) -> None:  # noqa: D401 - argparse API
         sys.stderr.write(f"{self.prog}: error: {message} (see --help)\n")
@@ -53,7 +68,54 @@ def check_mach(ac: Aircraft, value: float) -> float:
 
 
 def print_json(obj) -> None:
-    sys.stdout.write(dumps(obj) + "\n")
+    text = dumps(obj) + "\n"
+    try:
+        sys.stdout.write(text)
+        sys.stdout.flush()
+    except BrokenPipeError:
+        raise
+    except OSError as exc:
+        _silence_stdout()
+        raise AgilityError(f"cannot write the JSON output: {exc.strerror}") from None
+
+
+def _silence_stdout() -> None:
+    """Point stdout at /dev/null: after a failed write, the exit's flush must not fail too."""
+    devnull = os.open(os.devnull, os.O_WRONLY)
+    os.dup2(devnull, sys.stdout.fileno())
+    os.close(devnull)
+
+
+def flush_stdout() -> int:
+    """Flush stdout at the end of a command: 0, or 2 with one line if the device refused."""
+    try:
+        sys.stdout.flush()
+    except BrokenPipeError:
+        _silence_stdout()
+        return 1
+    except OSError as exc:
+        _silence_stdout()
+        sys.stderr.write(f"agility: error: cannot write the output: {exc.strerror}\n")
+        return 2
+    return 0
+
+
+def check_output_path(path: str, option: str, inputs=()) -> None:
+    """Fail (one line) unless ``path`` can be created as an output: not one of ``inputs``,
+    under a directory (the nearest existing ancestor) that this process can write in."""
+    from agility_sim.input_files import refuse_overwrite
+
+    refuse_overwrite(path, inputs, option)
+    p = Path(os.path.abspath(path))
+    anc = p.parent
+    while not anc.exists() and anc != anc.parent:
+        anc = anc.parent
+    if not anc.is_dir():
+        fail(f"{option} {path}: {anc} is not a directory")
+    try:
+        tempfile.TemporaryDirectory(dir=anc, prefix=".agility-probe-").cleanup()
+    except OSError as exc:
+        fail(f"{option} {path}: cannot create anything in {anc}: {exc.strerror}")
 
 
 def run_guarded(func, args) -> int:
@@ -66,7 +128,11 @@ def run_guarded(func, args) -> int:
         sys.stderr.write("agility: interrupted\n")
         return 130
     except BrokenPipeError:  # the reader went away (e.g. `| head`): stop quietly
-        devnull = os.open(os.devnull, os.O_WRONLY)
-        os.dup2(devnull, sys.stdout.fileno())
+        _silence_stdout()
         return 1
+    except OSError as exc:  # an output the system refused (full device, gone directory)
+        if exc.filename is None:
+            _silence_stdout()
+        where = f"{exc.filename}: cannot write" if exc.filename else "cannot write the output"
+        fail(f"{where}: {exc.strerror or exc}")
     return 0

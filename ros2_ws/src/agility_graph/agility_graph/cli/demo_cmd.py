@@ -19,6 +19,7 @@ from agility_sim.units import DEG_RAD, FT_M
 
 from agility_graph.cli.common import (
     add_aircraft_arg,
+    check_output_path,
     fail,
     get_aircraft,
     print_json,
@@ -193,6 +194,10 @@ def print_table(rows: list[dict]) -> None:
 def run(args) -> int:
     ac = get_aircraft(args.aircraft)
     entries = list(CARD)
+    if args.bag and not args.headless:
+        check_output_path(args.bag, "--bag", [args.aircraft])
+    if not args.no_charts:
+        check_output_path(args.out, "--out", [args.aircraft])
     if args.headless:
         summaries, bag = _fly_headless(ac, entries), None
     else:

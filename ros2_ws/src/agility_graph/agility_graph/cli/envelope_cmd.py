@@ -6,7 +6,7 @@ import sys
 
 from agility_metrics.grids import DEFAULT_ALT_FT, DEFAULT_MACH
 
-from agility_graph.cli.common import add_aircraft_arg, get_aircraft
+from agility_graph.cli.common import add_aircraft_arg, check_output_path, get_aircraft
 
 
 def register(sub) -> None:
@@ -38,6 +38,7 @@ def run(args) -> int:
     from agility_metrics.envelope import make_envelope
 
     ac = get_aircraft(args.aircraft)
+    check_output_path(args.out, "--out", [args.aircraft])
     paths = make_envelope(ac, args.out, args.alt_ft, args.mach, args.ref_alt_ft,
                           trajectories=not args.no_trajectories, progress=not args.quiet,
                           controls=args.controls)

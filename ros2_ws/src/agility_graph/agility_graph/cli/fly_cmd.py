@@ -10,6 +10,7 @@ from agility_graph.cli.common import (
     add_aircraft_arg,
     check_altitude_ft,
     check_mach,
+    check_output_path,
     fail,
     get_aircraft,
     print_json,
@@ -75,6 +76,11 @@ def prepare(args):
     if not 1e-4 <= args.dt <= 0.1:  # also refuses NaN
         raise InputRangeError("--dt", args.dt, "0.0001..0.1 s")
     man = build_maneuver(args.maneuver, parse_sets(args.set), mach=mach, altitude_ft=alt_ft)
+    inputs = [args.aircraft]
+    if args.csv:
+        check_output_path(args.csv, "--csv", inputs)
+    if getattr(args, "bag", None) and not args.headless:
+        check_output_path(args.bag, "--bag", inputs)
     return ac, man
 
 

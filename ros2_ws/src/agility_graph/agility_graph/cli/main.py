@@ -6,7 +6,7 @@ import importlib
 import pkgutil
 import sys
 
-from agility_graph.cli.common import OneLineParser, run_guarded
+from agility_graph.cli.common import OneLineParser, flush_stdout, run_guarded
 
 DESCRIPTION = """agility: a workbench for fighter-aircraft agility metrics (Fox, AFIT 1991).
 
@@ -33,7 +33,8 @@ def main(argv: list[str] | None = None) -> int:
     if not getattr(args, "func", None):
         parser.print_help()
         return 0
-    return run_guarded(args.func, args)
+    code = run_guarded(args.func, args)
+    return flush_stdout() or code
 
 
 if __name__ == "__main__":

@@ -45,12 +45,15 @@ def _options(args):
     from agility_metrics.reduction import ReduceOptions, load_channel_map
     from agility_metrics.reduction.derive import Conditioning
 
-    from agility_graph.cli.common import fail
+    from agility_graph.cli.common import check_output_path, fail
 
     if not (math.isfinite(args.smooth_window) and 0.05 <= args.smooth_window <= 10.0):
         fail(f"--smooth-window {args.smooth_window}: allowed 0.05..10 s")
     if not (math.isfinite(args.min_rate) and 0.0 <= args.min_rate <= 10000.0):
         fail(f"--min-rate {args.min_rate}: allowed 0..10000 Hz")
+    if args.report:
+        check_output_path(args.report, "--report",
+                          [*args.inputs, args.channels, args.aircraft])
     cmap = load_channel_map(args.channels) if args.channels else None
     cond = Conditioning(smooth=args.smooth, smooth_window_s=args.smooth_window)
     return ReduceOptions(channel_map=cmap, aircraft=args.aircraft, conditioning=cond,

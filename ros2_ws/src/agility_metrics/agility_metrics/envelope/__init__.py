@@ -8,6 +8,7 @@ call each; trajectory metrics fly the whole grid in one batched run.
 
 from __future__ import annotations
 
+import math
 from collections.abc import Sequence
 from pathlib import Path
 
@@ -25,16 +26,18 @@ LINE_POINTS = 71  #: Mach points of the line charts
 
 def check_grid(ac: Aircraft, alt_ft: Sequence[float], machs: Sequence[float]):
     """Sorted, de-duplicated grids, range-checked (InputRangeError on bad values)."""
+    for v in alt_ft:  # the first bad value is the one named
+        if not (math.isfinite(v) and 0.0 <= v <= 60000.0):
+            raise InputRangeError("--alt-ft", float(v), "0..60000 ft")
+    for v in machs:
+        if not (math.isfinite(v) and 0.1 <= v < ac.mach_max):
+            raise InputRangeError("--mach", float(v),
+                                  f"0.1..{ac.mach_max:g} (the aircraft's Mach limit)")
     a = np.unique(np.asarray(alt_ft, dtype=float))
     m = np.unique(np.asarray(machs, dtype=float))
     if a.size < 2 or m.size < 2:
         raise InputRangeError("grid", f"{a.size} altitudes x {m.size} Machs",
                               "at least 2 altitudes and 2 Mach numbers")
-    if not np.all(np.isfinite(a)) or a[0] < 0.0 or a[-1] > 60000.0:
-        raise InputRangeError("--alt-ft", float(a[-1] if a[-1] > 0 else a[0]), "0..60000 ft")
-    if not np.all(np.isfinite(m)) or m[0] < 0.1 or m[-1] >= ac.mach_max:
-        raise InputRangeError("--mach", float(m[-1] if m[-1] > 0.1 else m[0]),
-                              f"0.1..{ac.mach_max:g} (the aircraft's Mach limit)")
     return a, m
 
 
@@ -50,7 +53,7 @@ def make_envelope(ac: Aircraft, out_dir: str | Path, alt_ft: Sequence[float] = D
     """
     trajectory_charts.controls_params(controls)  # an unknown choice fails before any work
     a, m = check_grid(ac, alt_ft, machs)
-    if not (0.0 <= ref_alt_ft <= 60000.0):
+    if not (math.isfinite(ref_alt_ft) and 0.0 <= ref_alt_ft <= 60000.0):
         raise InputRangeError("--ref-alt-ft", ref_alt_ft, "0..60000 ft")
     out = Path(out_dir)
     try:

@@ -213,8 +213,31 @@ def maneuver_names() -> list[str]:
     return list(MANEUVERS)
 
 
+#: Parameters that take one of a few values: name -> {spelling on the command line: value}
+CHOICE_PARAMS: dict[str, dict[str, float]] = {
+    "direction": {"-1": -1.0, "1": 1.0, "+1": 1.0, "left": -1.0, "right": 1.0},
+}
+#: Parameters that count something: whole numbers only
+INTEGER_PARAMS = frozenset({"reversals"})
+
+
+def _choices_text(name: str) -> str:
+    by_value: dict[float, list[str]] = {}
+    for spelling, v in CHOICE_PARAMS[name].items():
+        by_value.setdefault(v, []).append(spelling)
+    return ", ".join(f"{v:g} ({'/'.join(x for x in sp if x != f'{v:g}')})"
+                     for v, sp in sorted(by_value.items()))
+
+
 def parse_value(name: str, text: str) -> float:
-    """A parameter value from the command line: a number, or 'max' (= inf)."""
+    """A parameter value from the command line: a number, or 'max' (= inf); a choice
+    parameter (CHOICE_PARAMS) takes one of its spellings."""
+    if name in CHOICE_PARAMS:
+        choices = CHOICE_PARAMS[name]
+        key = text.strip().lower()
+        if key not in choices:
+            raise InputRangeError(name, text, _choices_text(name))
+        return choices[key]
     if text.strip().lower() in ("max", "inf"):
         return INF
     try:
@@ -237,6 +260,10 @@ def build_maneuver(name: str, overrides: dict[str, float] | None = None,
         _, lo, hi = allowed[key]
         if not (isinstance(value, (int, float)) and not math.isnan(value) and lo <= value <= hi):
             raise InputRangeError(key, value, f"{lo:g}..{hi:g}")
+        if key in CHOICE_PARAMS and value not in CHOICE_PARAMS[key].values():
+            raise InputRangeError(key, value, _choices_text(key))
+        if key in INTEGER_PARAMS and value != int(value):
+            raise InputRangeError(key, value, f"a whole number {lo:g}..{hi:g}")
         params[key] = float(value)
     segments, initial = spec.build(params)
     return Maneuver(name, segments, initial, params,
