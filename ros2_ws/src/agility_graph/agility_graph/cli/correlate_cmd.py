@@ -30,6 +30,7 @@ def register(sub) -> None:
 def correlate(bags: Path, out: Path, charts: bool = True, reduce: bool = True,
               ids: set[str] | None = None, as_json: bool = False):
     """Read, reduce and report; prints the headline numbers. Returns the Summary."""
+    from agility_metrics.study.matrix import expected_run_ids
     from agility_metrics.study.reduce import load_results
     from agility_metrics.study.report import build_report
 
@@ -38,18 +39,24 @@ def correlate(bags: Path, out: Path, charts: bool = True, reduce: bool = True,
         sys.stderr.write(f"agility correlate: {p}\n")
     if not res.records:
         raise AgilityError(f"{bags}: no study runs found (expected <run>/study_run.json)")
+    present = {r.spec.run_id for r in res.records}
+    expected = sorted(ids) if ids is not None else expected_run_ids([r.spec for r in res.records])
+    missing = [i for i in expected if i not in present]
+    if missing:
+        sys.stderr.write(f"agility correlate: warning: {len(missing)} runs of the study are "
+                         f"missing, their table cells are not computed: {', '.join(missing)}\n")
     try:
         out.mkdir(parents=True, exist_ok=True)
     except OSError as exc:
         raise AgilityError(f"{out}: cannot create: {exc.strerror}") from None
-    s = build_report(res, out, charts=charts)
+    s = build_report(res, out, charts=charts, missing_runs=missing)
     if as_json:
         import json
 
         print(json.dumps(s.to_json(), indent=1, default=str))
         return s
     p, nd = s.slopes["printed"]["all"], s.slopes["printed"]["without_duplicates"]
-    print(f"runs: {s.runs} ({len(s.failed)} failed)")
+    print(f"runs: {s.runs} ({len(s.failed)} failed, {len(missing)} missing)")
     print(f"slope signs agree (Tables 3-6): {s.sign_agree}/{s.sign_cells} = "
           f"{100 * s.sign_fraction:.0f} % (target 80 %)")
     print(f"slope signs, strict: {p['sign_strict']}/{p['cells']}; dead band without Table 6's "

@@ -78,7 +78,12 @@ def run(args) -> int:
         out.mkdir(parents=True, exist_ok=True)
     except OSError as exc:
         raise AgilityError(f"{exc.filename}: cannot create: {exc.strerror}") from None
-    jobs = args.jobs or os.cpu_count() or 1
+    from agility_metrics.study.driver import bound_jobs
+
+    jobs = bound_jobs(args.jobs, len(specs), args.headless)
+    if args.jobs and jobs < args.jobs:
+        sys.stderr.write(f"agility study: --jobs {args.jobs} reduced to {jobs} ({len(specs)} "
+                         f"runs, {os.cpu_count() or 1} CPUs)\n")
     mode = "headless" if args.headless else "graph"
     if not args.headless:  # fail fast, in one line, if the graph is not installed
         from agility_graph.launcher import LaunchError, executable

@@ -34,6 +34,21 @@ GRAPH_ATTEMPTS = 2
 TRANSIENT = ("discovery", "node ", "metrics missing", "no bag recorded", "interrupted")
 
 
+#: Most worker processes per CPU: the runs are CPU-bound (graph runs a little less)
+JOBS_PER_CPU = 2
+
+
+def bound_jobs(requested: int | None, work: int, headless: bool = True) -> int:
+    """Worker processes for ``work`` runs: the request (default one per CPU), but never more
+    than the runs, JOBS_PER_CPU per CPU, or (graph mode) the private domains available."""
+    cpus = os.cpu_count() or 1
+    jobs = requested or cpus
+    limit = min(max(1, work), JOBS_PER_CPU * cpus)
+    if not headless:
+        limit = min(limit, len(DOMAIN_RANGE) - 1)
+    return max(1, min(jobs, limit))
+
+
 def worker_domains(jobs: int, seed: int | None = None) -> list[int]:
     """Distinct domains for ``jobs`` graph workers, never the caller's own; drawn at random
     (seeded by the process id) so that concurrent studies are unlikely to meet."""
@@ -146,7 +161,7 @@ def run_matrix(specs: Sequence[RunSpec], bags: str | Path, aircraft: str = "f99a
                 progress(o)
         else:
             todo.append(s)
-    jobs = max(1, jobs or os.cpu_count() or 1)
+    jobs = bound_jobs(jobs, len(todo), headless)
     if headless:
         from agility_metrics.study.headless import group_runs
 
@@ -158,6 +173,7 @@ def run_matrix(specs: Sequence[RunSpec], bags: str | Path, aircraft: str = "f99a
         tasks = [(graph_worker, (s, aircraft, bags, dt_s, fly_graph)) for s in todo]
     if not tasks:
         return outcomes
+    jobs = min(jobs, len(tasks))
     domains = worker_domains(jobs)
     if jobs == 1:
         for fn, args in tasks:

@@ -24,6 +24,7 @@ from __future__ import annotations
 
 import hashlib
 import json
+from collections.abc import Sequence
 from dataclasses import dataclass, field
 
 from agility_metrics.study.settings import (
@@ -181,3 +182,18 @@ def reduced_matrix(weight0_lb: float = 20000.0, trajectories=(1, 2, 3),
                    metrics: bool = True) -> list[RunSpec]:
     """The ±5 % matrix (and ±25 % control rates) used by the end-to-end tests."""
     return build_matrix(weight0_lb, (-5.0, 0.0, 5.0), (-25.0, 0.0, 25.0), trajectories, metrics)
+
+
+def expected_run_ids(present: Sequence[RunSpec]) -> list[str]:
+    """The run ids of the matrix that ``present`` runs were drawn from: every trajectory,
+    kind and level seen among them (a study's baselines always belong to it)."""
+    if not present:
+        return []
+    cells = [v for s in present for v in s.variations]
+    design = sorted({v.level_pct for v in cells if v.mode in DESIGN_MODES} | {0.0})
+    control = sorted({v.level_pct for v in cells if v.mode not in DESIGN_MODES})
+    runs = build_matrix(trajectories=sorted({s.trajectory for s in present}),
+                        design_levels=design, control_levels=control or [0.0],
+                        metrics=any(s.kind == "metrics" for s in present),
+                        control=bool(control))
+    return [r.run_id for r in runs]

@@ -78,7 +78,7 @@ def read_record(d: str | Path, with_history: bool = True, prefer_bag: bool = Tru
     ``history_source`` in the record's reason says so).
     """
     d = Path(d)
-    meta = json.loads((d / RECORD_FILE).read_text())
+    meta = _read_meta(d / RECORD_FILE)
     history: dict[str, np.ndarray] = {}
     source = ""
     if with_history:
@@ -92,13 +92,36 @@ def read_record(d: str | Path, with_history: bool = True, prefer_bag: bool = Tru
             with np.load(d / HISTORY_FILE) as z:
                 history = {k: z[k] for k in z.files}
             source = source or "history.npz"
-    rec = RunRecord(RunSpec.from_json(meta["spec"]), meta["status"], meta["reason"],
-                    meta["aircraft"], float(meta["dt_s"]), meta["mode"], float(meta["wall_s"]),
-                    history, meta.get("events", []), meta.get("metrics", {}),
-                    {k: (math.nan if v is None else float(v))
-                     for k, v in meta.get("outputs", {}).items()}, meta.get("bag", ""))
+    try:
+        rec = RunRecord(RunSpec.from_json(meta["spec"]), meta["status"], meta["reason"],
+                        meta["aircraft"], float(meta["dt_s"]), meta["mode"],
+                        float(meta["wall_s"]), history, meta.get("events", []),
+                        meta.get("metrics", {}),
+                        {k: (math.nan if v is None else float(v))
+                         for k, v in meta.get("outputs", {}).items()}, meta.get("bag", ""))
+    except KeyError as exc:
+        raise ValueError(f"{d / RECORD_FILE}: no {exc.args[0]!r} entry") from None
+    except (TypeError, AttributeError, ValueError) as exc:
+        raise ValueError(f"{d / RECORD_FILE}: malformed run record ({exc})") from None
     rec.history_source = source
     return rec
+
+
+def _read_meta(f: Path) -> dict:
+    """A run record's JSON object; ValueError (one line) if it is not one, OSError if the
+    file cannot be read."""
+    from agility_sim.input_files import MAX_JSON_BYTES, InputFileError, read_text
+
+    try:
+        meta = json.loads(read_text(f, "run record", MAX_JSON_BYTES))
+    except InputFileError as exc:
+        raise ValueError(str(exc)) from None
+    if not isinstance(meta, dict):
+        raise ValueError(f"{f}: not a run record (a JSON {type(meta).__name__}, expected an "
+                         "object)")
+    if meta.get("bag") is not None and not isinstance(meta.get("bag"), str):
+        raise ValueError(f"{f}: malformed run record ('bag' is not a path)")
+    return meta
 
 
 def _history_from_bag(path: Path) -> dict[str, np.ndarray]:
@@ -114,11 +137,12 @@ def is_finished(root: str | Path, spec: RunSpec) -> bool:
     if not f.exists():
         return False
     try:
-        meta = json.loads(f.read_text())
+        meta = _read_meta(f)
     except (OSError, ValueError):
         return False
-    return (meta.get("status") in ("completed", "aborted")
-            and meta.get("spec", {}).get("content_key") == spec.content_key())
+    s = meta.get("spec")
+    return (meta.get("status") in ("completed", "aborted") and isinstance(s, dict)
+            and s.get("content_key") == spec.content_key())
 
 
 def list_runs(root: str | Path) -> list[Path]:

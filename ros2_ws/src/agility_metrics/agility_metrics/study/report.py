@@ -12,6 +12,7 @@ import csv
 import functools
 import json
 import math
+from collections.abc import Sequence
 from pathlib import Path
 
 from agility_metrics.study import compare
@@ -324,20 +325,26 @@ def write_correlation(pairs, out: Path, charts: bool = True) -> list[Path]:
     return pngs
 
 
-def build_report(res: ResultSet, out: str | Path, charts: bool = True) -> Summary:
-    """Write tables/, correlation.{md,csv}, charts/, report.md and summary.json under ``out``."""
+def build_report(res: ResultSet, out: str | Path, charts: bool = True,
+                 missing_runs: Sequence[str] = ()) -> Summary:
+    """Write tables/, correlation.{md,csv}, charts/, report.md and summary.json under ``out``;
+    ``missing_runs`` are the study's runs absent from ``res`` (named in every table that
+    misses cells, and in the report)."""
     out = Path(out)
     tdir = out / "tables"
     ours = slope_tables(res.series)
     recomputed = slope_tables(thesis_series)
+    note = (f"{len(missing_runs)} runs of the study are missing: {', '.join(missing_runs)}"
+            if missing_runs else "")
     for n, t in sorted(TABLES.items()):
         if n in SLOPE_TABLES:
-            write_slope_table(t, ours, recomputed, tdir)
+            write_slope_table(t, ours, recomputed, tdir, note)
         else:
-            write_value_table(res, t, tdir)
+            write_value_table(res, t, tdir, note)
             write_ours_layout(res, t, tdir)
     s = Summary(runs=len(res.records), failed=[f"{r.spec.run_id}: {r.reason}"
-                                               for r in res.failed()])
+                                               for r in res.failed()],
+                missing_runs=list(missing_runs))
     compare_signs(ours, s)
     compare_magnitudes(ours, s)
     compare_baselines(res, s)

@@ -105,7 +105,10 @@ def composite_markdown(s: Summary) -> list[str]:
 def report_markdown(res: ResultSet, s: Summary) -> str:
     ok_sign = s.sign_cells and s.sign_fraction >= SIGN_TARGET
     lines = ["# Study report: the thesis's Tables 2-33 reproduced", "",
-             f"Runs: {s.runs} ({len(s.failed)} failed). Tables: `tables/table_NN.md` "
+             f"Runs: {s.runs} ({len(s.failed)} failed"
+             + (f"; **{len(s.missing_runs)} missing: {', '.join(s.missing_runs)}**, so the "
+                "tables leave their cells out (—)" if s.missing_runs else "")
+             + "). Tables: `tables/table_NN.md` "
              "(ours, thesis, difference) and `.csv`; correlation: `correlation.md`, "
              "`charts/`.", "",
              "## Targets", "",

@@ -22,6 +22,7 @@ class Summary:
     runs: int = 0
     failed: list[str] = field(default_factory=list)
     missing_slopes: int = 0
+    missing_runs: list[str] = field(default_factory=list)  #: run ids absent from the study
     thesis_inconsistent: list[dict] = field(default_factory=list)
     thesis_inconsistent_reconstructed: list[dict] = field(default_factory=list)
     #: signs (strict, dead band) and magnitudes (+-25 %, +-50 %) per view (study.compare)
@@ -46,7 +47,7 @@ class Summary:
                 "baseline_cells": self.baseline_cells, "baseline_within": self.baseline_within,
                 "baseline_tolerance": BASELINE_TOLERANCE, "baselines": self.baseline_rows,
                 "runs": self.runs, "failed": self.failed,
-                "missing_slopes": self.missing_slopes,
+                "missing_slopes": self.missing_slopes, "missing_runs": self.missing_runs,
                 "thesis_inconsistent": self.thesis_inconsistent,
                 "thesis_inconsistent_reconstructed": self.thesis_inconsistent_reconstructed,
                 "slopes": self.slopes, "far_slopes": self.far_slopes,

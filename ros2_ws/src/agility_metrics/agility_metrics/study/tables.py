@@ -132,11 +132,22 @@ def _write_md_csv(out_dir: Path, number: int, md: list[str], header: list[str],
     return p_md, p_csv
 
 
-def write_value_table(res: ResultSet, t: ThesisTable, out_dir: Path) -> tuple[Path, Path]:
-    """table_NN.md (ours | thesis | Δ%) and table_NN.csv (long format) for a value table."""
+def _not_computed(missing: int, cells: int, note: str) -> list[str]:
+    """The table's line on what it could not compute (empty when it computed everything)."""
+    if not missing:
+        return []
+    return ["", f"Not computed (—): {missing} of our {cells} cells that the thesis prints"
+                + (f"; {note}" if note else "") + "."]
+
+
+def write_value_table(res: ResultSet, t: ThesisTable, out_dir: Path,
+                      note: str = "") -> tuple[Path, Path]:
+    """table_NN.md (ours | thesis | Δ%) and table_NN.csv (long format) for a value table;
+    ``note`` says why cells may be missing (e.g. runs absent from the study)."""
     md = [f"# Table {t.number}. {t.title}", "", f"{t.condition}", ""]
     md += _notes_md(t)
     csv_rows = []
+    cells = missing = 0
     for b, rows in _value_sections(res, t):
         header = ["Metric", *b.column_labels]
         scale = f" (printed x {b.scale:g} {b.units})" if b.scale != 1.0 else ""
@@ -150,6 +161,8 @@ def write_value_table(res: ResultSet, t: ThesisTable, out_dir: Path) -> tuple[Pa
             for lv, ot, tt, (ov, _), tv in zip(b.levels_pct, o_txt, th_txt, ours, r.values,
                                                strict=True):
                 d = diff_pct(ov, tv)
+                cells += tv is not None
+                missing += tv is not None and ov is None
                 k = b.levels_pct.index(lv)
                 pd = part_diffs(res.parts(t.number, metric, variation, lv), r.parts[k]) \
                     if r.parts[k] else []
@@ -159,6 +172,7 @@ def write_value_table(res: ResultSet, t: ThesisTable, out_dir: Path) -> tuple[Pa
                                  " ".join("" if x is None else f"{x:.3f}" for x in pd),
                                  "" if r.value_in("reconstructed")[k] == tv
                                  else r.value_in("reconstructed")[k]])
+    md += _not_computed(missing, cells, note)
     return _write_md_csv(out_dir, t.number, md,
                          ["table", "block", "row", "metric", "variation", "level_pct",
                           "thesis_text", "thesis", "ours_text", "ours", "diff_pct",
@@ -167,12 +181,13 @@ def write_value_table(res: ResultSet, t: ThesisTable, out_dir: Path) -> tuple[Pa
 
 # ---- slope tables (3-6) ----------------------------------------------------------------
 def write_slope_table(t: ThesisTable, ours: dict[SlopeKey, Fit], recomputed: dict[SlopeKey, Fit],
-                      out_dir: Path) -> tuple[Path, Path]:
+                      out_dir: Path, note: str = "") -> tuple[Path, Path]:
     """table_NN.md and .csv: our slope (R^2, residuals), the thesis's, and the thesis's
-    recomputed from its own Appendix B, per cell."""
+    recomputed from its own Appendix B, per cell; ``note`` as in write_value_table."""
     md = [f"# Table {t.number}. {t.title}", ""]
     md += _notes_md(t)
     csv_rows = []
+    cells = missing = 0
     for b in t.blocks:
         header = ["Row", *b.column_labels]
 
@@ -192,6 +207,8 @@ def write_slope_table(t: ThesisTable, ours: dict[SlopeKey, Fit], recomputed: dic
             signs = []
             for c, v in zip(b.columns, r.values, strict=True):
                 f = ours.get((t.number, r.key, c))
+                cells += v is not None
+                missing += v is not None and f is None
                 a = signs_agree(None if f is None else f.slope, v)
                 signs.append("—" if a is None else ("yes" if a else "**no**"))
                 rf = recomputed.get((t.number, r.key, c))
@@ -215,6 +232,7 @@ def write_slope_table(t: ThesisTable, ours: dict[SlopeKey, Fit], recomputed: dic
                     res_lines.append(f"- {r.label}, {c}: {pts}")
         if res_lines:
             md += ["", "Residuals (% points) of our fits:", "", *res_lines]
+    md += _not_computed(missing, cells, note)
     return _write_md_csv(out_dir, t.number, md,
                          ["table", "section", "key", "row", "column", "thesis",
                           "thesis_recomputed", "ours", "ours_r2", "ours_residuals",
