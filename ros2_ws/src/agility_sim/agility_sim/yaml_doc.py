@@ -15,12 +15,15 @@ from __future__ import annotations
 import yaml
 from yaml.constructor import ConstructorError
 from yaml.events import AliasEvent
-from yaml.nodes import MappingNode
+from yaml.nodes import MappingNode, SequenceNode
 
 from agility_sim.errors import AgilityError
 
 MAX_DEPTH = 50  #: deepest nesting of collections accepted
 MAX_ALIASES = 1000  #: most alias (``*name``) uses accepted in one document
+#: most nodes of the document with every alias expanded (an alias bomb stays small as
+#: text and as a graph, but explodes for whoever walks it)
+MAX_EXPANDED_NODES = 1_000_000
 _MERGE = "tag:yaml.org,2002:merge"
 
 
@@ -92,6 +95,20 @@ class StrictLoader(yaml.SafeLoader):
         return super().construct_mapping(node, deep)
 
 
+def _expanded_size(node, memo: dict[int, int]) -> int:
+    """Nodes of ``node``'s tree with aliases expanded (shared nodes counted per use)."""
+    key = id(node)
+    if key not in memo:
+        if isinstance(node, MappingNode):
+            kids = [n for pair in node.value for n in pair]
+        elif isinstance(node, SequenceNode):
+            kids = node.value
+        else:
+            kids = []
+        memo[key] = 1 + sum(_expanded_size(k, memo) for k in kids)
+    return memo[key]
+
+
 def _where(exc: yaml.YAMLError) -> str:
     mark = getattr(exc, "problem_mark", None) or getattr(exc, "context_mark", None)
     return f" (line {mark.line + 1})" if mark else ""
@@ -101,7 +118,13 @@ def load_yaml(text: str, source: str) -> object:
     """Parse one YAML document; YamlError (one line) on anything not accepted."""
     loader = StrictLoader(text)
     try:
-        return loader.get_single_data()
+        node = loader.get_single_node()
+        if node is None:
+            return None
+        if _expanded_size(node, {}) > MAX_EXPANDED_NODES:
+            raise _Limit(f"expands to more than {MAX_EXPANDED_NODES:,} values through its "
+                         "aliases")
+        return loader.construct_document(node)
     except _Limit as exc:
         raise YamlError(source, exc.problem) from None
     except ConstructorError as exc:
@@ -116,4 +139,4 @@ def load_yaml(text: str, source: str) -> object:
         loader.dispose()
 
 
-__all__ = ["MAX_ALIASES", "MAX_DEPTH", "StrictLoader", "YamlError", "load_yaml"]
+__all__ = ["MAX_ALIASES", "MAX_DEPTH", "MAX_EXPANDED_NODES", "StrictLoader", "YamlError", "load_yaml"]

@@ -37,6 +37,7 @@ class Initial:
 
     load_factor: float = 1.0
     level_bank: bool = False  #: bank for a level turn at that load factor
+    bank_side: float = 1.0  #: side of that bank: +1 right, -1 left
     throttle: float = 1.0
     flight_path_angle_rad: float = 0.0
 
@@ -72,7 +73,8 @@ def _level_turn(p):
     n = p["load_factor"]
     seg = L.Segment("turn", L.LevelBank(int(p["direction"])), L.LoadFactor(n),
                     L.Power(p["throttle"]), 0.0, L.After(p["duration_s"]))
-    return (seg,), Initial(load_factor=n, level_bank=True, throttle=p["throttle"])
+    return (seg,), Initial(load_factor=n, level_bank=True, throttle=p["throttle"],
+                           bank_side=float(p["direction"]))
 
 
 def _combat_cycle(p):

@@ -165,7 +165,8 @@ def setup(maneuver: Maneuver, aircraft: Aircraft, dt_s: float = 0.01, mach=None,
                            flight_path_angle_rad=np.full_like(n, ini.flight_path_angle_rad))
     if ini.level_bank:  # the bank of a level turn, with the thrust's normal force included
         n_total = sim.outputs(state).normal_load_factor
-        state = state._replace(bank_angle_rad=np.arccos(np.clip(1.0 / n_total, -1.0, 1.0)))
+        state = state._replace(bank_angle_rad=ini.bank_side
+                               * np.arccos(np.clip(1.0 / n_total, -1.0, 1.0)))
     elif np.isfinite(ini.load_factor):  # wings level: the *normal* load factor (1 = level)
         for _ in range(_TRIM_ITERATIONS):
             excess = sim.outputs(state).normal_load_factor - ini.load_factor
