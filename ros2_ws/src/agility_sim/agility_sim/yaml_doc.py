@@ -139,4 +139,5 @@ def load_yaml(text: str, source: str) -> object:
         loader.dispose()
 
 
-__all__ = ["MAX_ALIASES", "MAX_DEPTH", "MAX_EXPANDED_NODES", "StrictLoader", "YamlError", "load_yaml"]
+__all__ = ["MAX_ALIASES", "MAX_DEPTH", "MAX_EXPANDED_NODES", "StrictLoader", "YamlError",
+           "load_yaml"]

@@ -10,6 +10,7 @@ the definitions embedded in the bag.
 from __future__ import annotations
 
 import json
+import struct
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -186,7 +187,7 @@ def _read_stream(path: Path, mcap: Path) -> Bag:
                         msgs.append(BagMessage(topic, typ, int(rec.log_time), bytes(rec.data)))
         except BagError:
             raise
-        except (McapError, EOFError, ValueError, OSError, IndexError, KeyError):
+        except (McapError, EOFError, ValueError, OSError, IndexError, KeyError, struct.error):
             pass  # the truncated or damaged tail: keep what came before it
     return Bag(path, msgs, store, custom, True, {t: typ for t, typ in channels.values()})
 

@@ -41,6 +41,16 @@ def check_grid(ac: Aircraft, alt_ft: Sequence[float], machs: Sequence[float]):
     return a, m
 
 
+def check_inputs(ac: Aircraft, alt_ft: Sequence[float], machs: Sequence[float],
+                 ref_alt_ft: float, controls: str) -> tuple[np.ndarray, np.ndarray]:
+    """Every input of :func:`make_envelope` checked before any work: the grids."""
+    trajectory_charts.controls_params(controls)  # an unknown choice fails before any work
+    a, m = check_grid(ac, alt_ft, machs)
+    if not (math.isfinite(ref_alt_ft) and 0.0 <= ref_alt_ft <= 60000.0):
+        raise InputRangeError("--ref-alt-ft", ref_alt_ft, "0..60000 ft")
+    return a, m
+
+
 def make_envelope(ac: Aircraft, out_dir: str | Path, alt_ft: Sequence[float] = DEFAULT_ALT_FT,
                   machs: Sequence[float] = DEFAULT_MACH, ref_alt_ft: float = 10000.0,
                   trajectories: bool = True, progress: bool = True,
@@ -51,10 +61,7 @@ def make_envelope(ac: Aircraft, out_dir: str | Path, alt_ft: Sequence[float] = D
     (altitude, Mach) grid. ``trajectories=False`` skips the flown (Kalviste) charts;
     ``controls`` is how they are flown (trajectory_charts: ``aircraft`` or ``thesis``).
     """
-    trajectory_charts.controls_params(controls)  # an unknown choice fails before any work
-    a, m = check_grid(ac, alt_ft, machs)
-    if not (math.isfinite(ref_alt_ft) and 0.0 <= ref_alt_ft <= 60000.0):
-        raise InputRangeError("--ref-alt-ft", ref_alt_ft, "0..60000 ft")
+    a, m = check_inputs(ac, alt_ft, machs, ref_alt_ft, controls)
     out = Path(out_dir)
     try:
         out.mkdir(parents=True, exist_ok=True)

@@ -20,7 +20,7 @@ import sys
 
 import numpy as np
 import pytest
-from agility_metrics.cli.main import main
+from agility_graph.cli.main import main
 from agility_sim.aircraft import BUNDLED_DIR
 from conftest import AGILITY
 
@@ -214,6 +214,7 @@ def test_reduce_report_refuses_an_input(flight_csv):
 
 
 # ---- W12: correlate with a run missing ---------------------------------------------------
+@pytest.mark.slow
 def test_correlate_names_missing_runs_and_tables_say_so(tmp_path):
     from agility_metrics.study.driver import run_matrix
     from agility_metrics.study.matrix import reduced_matrix
@@ -246,6 +247,7 @@ def test_jobs_are_bounded_by_the_work_and_the_machine():
     assert bound_jobs(None, 3) == min(3, cpus)
 
 
+@pytest.mark.slow
 def test_study_jobs_100000_flies_one_worker(tmp_path):
     code, _, err = sub("study", "--out", str(tmp_path / "s"), "--headless", "--runs",
                        "m3-baseline", "--jobs", "100000", "--no-report", timeout=300)
@@ -282,6 +284,7 @@ def test_alias_cycles_and_floods_are_one_line(tmp_path):
     one_line_error(inproc("point", "--aircraft", str(bomb)), "expands to more than")
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("device", ["/dev/zero", "/dev/urandom"])
 def test_a_device_as_aircraft_file_is_refused_unread(tmp_path, device):
     link = tmp_path / "z.yaml"
@@ -289,6 +292,7 @@ def test_a_device_as_aircraft_file_is_refused_unread(tmp_path, device):
     one_line_error(sub("point", "--aircraft", str(link), timeout=60), "character device")
 
 
+@pytest.mark.slow
 def test_fifo_inputs_never_block(tmp_path, flight_csv):
     fifo_yaml, fifo_csv = tmp_path / "x.yaml", tmp_path / "x.csv"
     os.mkfifo(fifo_yaml)
@@ -330,6 +334,7 @@ def test_bag_under_a_file_or_unwritable_place(tmp_path):
     one_line_error(inproc("demo", "--bag", str(f / "sub")), "not a directory")
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("cmd", [("point", "--json"), ("point",),
                                  ("fly", "combat_cycle", "--headless", "--json")],
                          ids=["point --json", "point", "fly --json"])
@@ -360,6 +365,7 @@ def test_foreign_bag_reusing_agility_topics_is_rejected(tmp_path):
     one_line_error(inproc("reduce", str(bag)))
 
 
+@pytest.mark.slow
 def test_run_record_holding_a_list_is_skipped(tmp_path):
     from agility_metrics.study.driver import run_matrix
     from agility_metrics.study.matrix import reduced_matrix
@@ -381,6 +387,8 @@ def test_run_record_holding_a_list_is_skipped(tmp_path):
         assert not is_finished(bags, specs[0])
 
 
+@pytest.mark.slow
+@pytest.mark.graph
 @pytest.mark.parametrize("value", ["abc", "300", "-1"])
 def test_bad_ros_domain_id_is_one_line(value):
     env = {**os.environ, "ROS_DOMAIN_ID": value}
@@ -409,7 +417,7 @@ def test_negative_numbers_are_values_then_range_checked(args, needle):
 
 
 def test_negative_number_pattern():
-    from agility_metrics.cli.common import NEGATIVE_NUMBER
+    from agility_graph.cli.common import NEGATIVE_NUMBER
 
     for s in ("-1", "-1.", "-.5", "-1e6", "-2.5E-3", "-inf", "-NaN", "-infinity"):
         assert NEGATIVE_NUMBER.match(s), s
