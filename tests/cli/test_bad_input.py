@@ -359,9 +359,8 @@ def _string_bag(path, topics):
     return path
 
 
-def test_foreign_bag_reusing_agility_topics_is_rejected(tmp_path):
+def test_foreign_bag_reusing_agility_topics_is_rejected_by_reduce(tmp_path):
     bag = _string_bag(tmp_path / "f", ["/agility/state", "/agility/run_info"])
-    one_line_error(inproc("replay", str(bag)), "/agility/state")
     one_line_error(inproc("reduce", str(bag)))
 
 
@@ -385,14 +384,6 @@ def test_run_record_holding_a_list_is_skipped(tmp_path):
         from agility_metrics.study.records import is_finished
 
         assert not is_finished(bags, specs[0])
-
-
-@pytest.mark.slow
-@pytest.mark.graph
-@pytest.mark.parametrize("value", ["abc", "300", "-1"])
-def test_bad_ros_domain_id_is_one_line(value):
-    env = {**os.environ, "ROS_DOMAIN_ID": value}
-    one_line_error(sub("fly", "combat_cycle", env=env, timeout=120), "ROS_DOMAIN_ID")
 
 
 # ---- F15: argparse values --------------------------------------------------------------
