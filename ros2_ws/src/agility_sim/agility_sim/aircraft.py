@@ -198,7 +198,7 @@ def load_aircraft(name_or_path: str) -> Aircraft:
     try:
         text = read_text(path, "aircraft file", MAX_YAML_BYTES)
     except InputFileError as exc:
-        raise AircraftFileError(source, "<file>", exc.problem) from None
+        raise AircraftFileError(source, "<file>", f"cannot read: {exc.problem}") from None
     data = parse_aircraft_yaml(text, source)
     return parse_aircraft(data, source, text)
 
