@@ -13,8 +13,9 @@ import math
 import pathlib
 from dataclasses import asdict, dataclass, field
 
-import yaml
 from agility_sim.errors import AgilityError
+from agility_sim.input_files import MAX_YAML_BYTES, read_text
+from agility_sim.yaml_doc import load_yaml
 
 BUNDLED_DIR = pathlib.Path(__file__).resolve().parent / "specs"
 
@@ -315,17 +316,13 @@ def load_spec(path_or_name: str) -> SweepSpec:
     p = pathlib.Path(path_or_name)
     if not p.exists() and (BUNDLED_DIR / f"{path_or_name}.yaml").exists():
         p = BUNDLED_DIR / f"{path_or_name}.yaml"
-    if not p.is_file():
+    if not p.exists():
         bundled = ", ".join(sorted(x.stem for x in BUNDLED_DIR.glob("*.yaml")))
         raise SpecError(f"{path_or_name}: no such spec file (bundled specs: {bundled})")
     try:
-        data = yaml.safe_load(p.read_text())
-    except (OSError, UnicodeDecodeError) as exc:
-        raise SpecError(f"{p}: cannot read: {exc}") from None
-    except yaml.YAMLError as exc:
-        mark = getattr(exc, "problem_mark", None)
-        where = f" (line {mark.line + 1})" if mark is not None else ""
-        raise SpecError(f"{p}: not valid YAML{where}") from None
+        data = load_yaml(read_text(p, "sweep spec", MAX_YAML_BYTES), str(p))
+    except AgilityError as exc:  # InputFileError, YamlError: one line naming the file
+        raise SpecError(str(exc)) from None
     return parse_spec(data, str(p))
 
 
