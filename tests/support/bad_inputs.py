@@ -249,7 +249,7 @@ def check_aircraft(text: str) -> Outcome:
 
 # ---- channel maps ------------------------------------------------------------------------
 def _channel_names():
-    from agility_metrics.reduction.channels import CHANNELS
+    from agility_sim.channels import CHANNELS
 
     return [*CHANNELS, "time_s", "bogus", "Altitude"]
 
@@ -315,7 +315,7 @@ def channel_map_texts():
 
 
 def _map_problem(cmap) -> str | None:
-    from agility_metrics.reduction.channels import CHANNELS
+    from agility_sim.channels import CHANNELS
     from agility_metrics.reduction.plausibility import implausible
 
     for name, s in cmap.channels.items():
