@@ -315,8 +315,8 @@ def channel_map_texts():
 
 
 def _map_problem(cmap) -> str | None:
-    from agility_sim.channels import CHANNELS
     from agility_metrics.reduction.plausibility import implausible
+    from agility_sim.channels import CHANNELS
 
     for name, s in cmap.channels.items():
         if s.units_given and s.unit.si != CHANNELS[name].units:
