@@ -11,7 +11,7 @@ import tempfile
 from pathlib import Path
 
 from agility_metrics.jsonio import dumps
-from agility_sim.aircraft import Aircraft, load_aircraft
+from agility_sim.aircraft import BUNDLED_DIR, Aircraft, load_aircraft
 from agility_sim.errors import AgilityError, InputRangeError
 from agility_sim.units import FT_M
 
@@ -45,8 +45,10 @@ def fail(message: str) -> None:
 
 
 def add_aircraft_arg(p: argparse.ArgumentParser) -> None:
+    names = ", ".join(sorted(f.stem for f in BUNDLED_DIR.glob("*.yaml")))
     p.add_argument("--aircraft", default="f99a",
-                   help="bundled aircraft name (f99a) or path to a YAML file (default: f99a)")
+                   help=f"bundled aircraft name ({names}; 'agility aircraft list') or path "
+                        "to a YAML file (default: f99a)")
 
 
 def get_aircraft(name: str) -> Aircraft:

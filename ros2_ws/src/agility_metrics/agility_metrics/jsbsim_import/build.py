@@ -22,9 +22,10 @@ def import_model(spec: str, progress=None) -> tuple[dict, dict]:
     say = progress or (lambda _msg: None)
     say(f"{model.name}: flying the limits")
     limits = flights.measure_limits(model)
-    alpha_cap = limits["alpha_limit_deg"] or 90.0
+    # the trims go as far as JSBSim trims (the FCS pitch law bypassed); an alpha limit the
+    # FCS holds in flight is recorded as alpha_max, not imposed on them
     say(f"{model.name}: trimming the grid")
-    s = survey.run_survey(model, alpha_max_deg=alpha_cap)
+    s = survey.run_survey(model)
     if not s.points:
         raise fdm.ImportFailure(f"JSBSim model {model.name!r}: no condition trimmed")
     limits["alpha_max_deg"] = limits["alpha_limit_deg"] or max(p.alpha_deg for p in s.points)

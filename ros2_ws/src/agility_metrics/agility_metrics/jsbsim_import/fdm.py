@@ -157,9 +157,13 @@ class Model:
         self.fbw_override = "fcs/fbw-override" in self.props
         self.path = str(self.aircraft_dir / self.name)
 
+    def reload(self) -> None:
+        """A fresh instance of the model: FCS states (flaps, integrators) survive an
+        initial condition, so one follows every failed trim and every flight."""
+        self._load()
+
     def _load(self) -> None:
-        """(Re)load the model: a failed trim can leave FCS states (flaps, integrators)
-        behind, so a fresh instance follows every failure."""
+        """(Re)load the model (see :meth:`reload`)."""
         aircraft_dir, root = self.aircraft_dir, jsbsim_root()
         with quiet():
             fdm = jsbsim.FGFDMExec(str(root), None)

@@ -42,11 +42,14 @@ def _trim_level(model: Model, mach: float, alt_ft: float) -> bool:
 
 
 def _fly(model: Model, seconds: float, props: list[str]) -> np.ndarray:
+    """Fly ``seconds`` and record ``props``; then a fresh instance of the model (a flight
+    leaves FCS integrators, flaps and engines where the next trim must not find them)."""
     out = []
     with quiet():
         for _ in range(int(round(seconds / DT))):
             model.fdm.run()
             out.append([model.fdm[p] for p in props])
+    model.reload()
     return np.asarray(out)
 
 

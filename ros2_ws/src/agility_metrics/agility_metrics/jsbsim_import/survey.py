@@ -19,7 +19,7 @@ from agility_metrics.jsbsim_import.fdm import Model, TrimPoint
 #: several altitudes spread the lift coefficients), lift/weight steps, and the thrust grid.
 AERO_MACH = (0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 0.95, 1.0, 1.1, 1.2, 1.4, 1.6, 1.8)
 AERO_ALT_FT = (10000.0, 20000.0, 35000.0)
-LIFT_FACTORS = (1.0, 1.5, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0, 8.0, 9.0)
+LIFT_FACTORS = (1.0, 1.5, 2.0, 2.5, 3.0, 3.5, 4.0, 5.0, 6.0, 7.0, 8.0, 9.0)
 THRUST_ALT_FT = (0.0, 5000.0, 10000.0, 15000.0, 20000.0, 25000.0, 30000.0, 35000.0, 40000.0,
                  45000.0, 50000.0)
 THRUST_MACH = (0.0, 0.2, 0.4, 0.6, 0.8, 0.9, 1.0, 1.1, 1.2, 1.4, 1.6, 1.8, 2.0)
@@ -111,6 +111,7 @@ def aero_trims(model: Model, survey: Survey, machs=AERO_MACH, alts=AERO_ALT_FT,
     engines cannot hold is retried descending (the aerodynamics do not depend on it)."""
     for m in machs:
         for h in alts:
+            model.reload()  # each column from the same fresh model
             done: list[TrimPoint] = []
             for n in factors:
                 survey.trims_tried += 1

@@ -8,7 +8,9 @@ its own forces: the sustained load factor is the largest total normal load facto
 run to steady state at maximum power; the 1-g acceleration is g (T_max cos(alpha) - D)/W;
 the instantaneous turn's load factor the largest that trims (descending where the engines
 cannot hold it), capped at n_max; the maximum level Mach the largest Mach whose 1-g trim
-holds at maximum power. The point-mass values are the workbench's own (agility_metrics.point).
+holds at maximum power. One transient is listed beside them, not a steady quantity: the
+peak load factor of a 4-s full-aft-stick step flown in JSBSim with its FCS on, against
+the point mass's available load factor. The point-mass values are the workbench's own (agility_metrics.point).
 """
 
 from __future__ import annotations
@@ -21,6 +23,7 @@ from agility_sim.units import FT_M
 
 from agility_metrics import point
 from agility_metrics.jsbsim_import.fdm import Model, TrimPoint
+from agility_metrics.jsbsim_import.flights import pitch_step
 from agility_metrics.jsbsim_import.survey import _descent_for
 
 G_FT = 32.174049
@@ -51,6 +54,7 @@ def _ps(model: Model, p: TrimPoint) -> tuple[float, float]:
 
 def jsbsim_condition(model: Model, mach: float, alt_ft: float, n_max: float) -> dict:
     out: dict = {"mach": mach, "altitude_ft": alt_ft}
+    model.reload()
     one = model.trim(mach, alt_ft, 1.0)
     if one is None:
         return out
@@ -106,6 +110,10 @@ def jsbsim_condition(model: Model, mach: float, alt_ft: float, n_max: float) -> 
             good, bad = (mid, bad) if trims(mid) is not None else (good, mid)
     n_i = max(max(p.normal_load_factor for p in done if p.target_nlf <= good + 1e-9), ns)
     out["n_instantaneous"] = min(n_i, n_max)
+    # the 6-DOF transient: full aft stick from the 1-g trim, FCS on, maximum power
+    step = pitch_step(model, mach, alt_ft, 4.0)
+    if step is not None:
+        out["n_flown_peak"] = float(np.max(step[1]))
     out["itr_deg_s"] = math.degrees(G_FT * math.sqrt(max(out["n_instantaneous"] ** 2 - 1, 0))
                                     / v)
     return out
@@ -153,7 +161,8 @@ QUANTITIES = (("n_sustained", "sustained load factor [g]"),
               ("ps_half_fps", "P_s at half the sustained load factor [ft/s]"),
               ("accel_1g_fps2", "1-g acceleration [ft/s^2]"),
               ("n_instantaneous", "instantaneous load factor [g]"),
-              ("itr_deg_s", "instantaneous turn rate [deg/s]"))
+              ("itr_deg_s", "instantaneous turn rate [deg/s]"),
+              ("n_flown_peak", "peak load factor, full aft stick flown 4 s [g] (transient)"))
 
 
 def validate(model: Model, ac: Aircraft, machs=MACHS, alts=ALTS_FT,
@@ -165,7 +174,8 @@ def validate(model: Model, ac: Aircraft, machs=MACHS, alts=ALTS_FT,
             j = jsbsim_condition(model, m, h, ac.load_factor_max)
             p = point_condition(ac, m, h)
             for key, label in QUANTITIES:
-                jv, pv = j.get(key), p[key]
+                jv = j.get(key)
+                pv = p[key] if key != "n_flown_peak" else p["n_instantaneous"]
                 err = (pv - jv) / abs(jv) if jv not in (None, 0.0) else None
                 rows.append({"aircraft": ac.name, "mach": m, "altitude_ft": h,
                              "quantity": label, "jsbsim": jv, "point_mass": pv,
