@@ -10,7 +10,8 @@ the instantaneous turn's load factor the largest that trims (descending where th
 cannot hold it), capped at n_max; the maximum level Mach the largest Mach whose 1-g trim
 holds at maximum power. One transient is listed beside them, not a steady quantity: the
 peak load factor of a 4-s full-aft-stick step flown in JSBSim with its FCS on, against
-the point mass's available load factor. The point-mass values are the workbench's own (agility_metrics.point).
+the point mass's available load factor. The point-mass values are the workbench's own
+(agility_metrics.point).
 """
 
 from __future__ import annotations
@@ -80,9 +81,12 @@ def jsbsim_condition(model: Model, mach: float, alt_ft: float, n_max: float) -> 
         out["n_sustained"] = min(lo, n_max)
     ns = out["n_sustained"]
     out["str_deg_s"] = math.degrees(G_FT * math.sqrt(max(ns**2 - 1, 0.0)) / v)
-    half = _trim_total(model, mach, alt_ft, 0.5 * ns) if 0.5 * ns > 1.0 else one
-    if half is not None:
-        out["ps_half_fps"] = _ps(model, half)[0]
+    if 0.5 * ns <= 1.0:  # the point mass holds 1 g there too
+        out["ps_half_fps"] = out["ps_1g_fps"]
+    else:
+        half = _trim_total(model, mach, alt_ft, 0.5 * ns)
+        if half is not None:
+            out["ps_half_fps"] = _ps(model, half)[0]
     # instantaneous: the largest that trims (descending if need be), capped at n_max:
     # stepped up by 0.5, then bisected between the last trim and the first failure
     done = [one]
