@@ -13,6 +13,7 @@ from pathlib import Path
 import numpy as np
 from agility_metrics.bag.errors import BagError
 from agility_metrics.bag.reader import open_bag, read_run
+from agility_metrics.display import display, label
 from agility_sim.card import aircraft_from_info, card_from_info, entry_of
 from agility_sim.events import EventKind, is_closing
 from agility_sim.maneuvers.runner import Event, FlightRun
@@ -23,9 +24,14 @@ from agility_graph.convert import metrics_json, results_from_msgs
 from agility_graph.launcher import GraphResult, LaunchError, default_bag, run_card
 
 
+def _shown(m) -> str:
+    value, unit = display(m.name, m.value, m.units)
+    return f"{label(m.name)} {value:.6g} {unit}" + ("" if m.valid else " (invalid)")
+
+
 def print_metrics_line(msg) -> None:
-    items = ", ".join(f"{m.name} {m.value:.6g} {m.units}" + ("" if m.valid else " (invalid)")
-                      for m in msg.metrics)
+    """One AgilityMetricArray as it arrives: display names, values in display units."""
+    items = ", ".join(_shown(m) for m in msg.metrics)
     print(f"  [{msg.node}] {msg.maneuver}: {items or '(none for this maneuver)'}", flush=True)
 
 
