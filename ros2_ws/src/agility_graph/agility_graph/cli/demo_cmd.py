@@ -128,8 +128,8 @@ def _build(e: Entry):
 def _fly_graph(args, entries) -> tuple[list[dict], Path]:
     from agility_sim.card import entry_of
 
-    from agility_graph.cli.graph_runs import report_problems, summaries_from_bag
-    from agility_graph.launcher import LaunchError, project_root, run_card, utc_stamp
+    from agility_graph.cli.graph_runs import run_graph, summaries_from_bag
+    from agility_graph.launcher import project_root, run_card, utc_stamp
 
     bag = Path(args.bag) if args.bag else project_root() / "bags" / "demo" / utc_stamp()
     if bag.exists():
@@ -138,11 +138,8 @@ def _fly_graph(args, entries) -> tuple[list[dict], Path]:
     if not args.json:
         print(f"flying the standard card ({len(entries)} maneuvers) through the node graph; "
               f"recording to {bag}", flush=True)
-    try:
-        result = run_card([entry_of(_build(e)) for e in entries], args.aircraft, bag)
-    except LaunchError as exc:
-        fail(str(exc))
-    report_problems(result)
+    result = run_graph(lambda: run_card([entry_of(_build(e)) for e in entries], args.aircraft,
+                                        bag))
     return summaries_from_bag(bag, result, recover=not result.ok), bag
 
 

@@ -8,6 +8,7 @@ with the ``metrics`` object taken from the live AgilityMetric messages or from t
 from __future__ import annotations
 
 import sys
+from collections.abc import Callable
 from pathlib import Path
 
 import numpy as np
@@ -35,6 +36,17 @@ def print_metrics_line(msg) -> None:
     print(f"  [{msg.node}] {msg.maneuver}: {items or '(none for this maneuver)'}", flush=True)
 
 
+def run_graph(start: Callable[[], GraphResult]) -> GraphResult:
+    """Run a graph (``start()``): a launch failure is one line and exit code 2; node crashes
+    and missing metrics are reported on stderr."""
+    try:
+        result = start()
+    except LaunchError as exc:
+        fail(str(exc))
+    report_problems(result)
+    return result
+
+
 def report_problems(result: GraphResult) -> None:
     for c in result.crashes:
         sys.stderr.write(f"agility: {c}\n")
@@ -51,13 +63,9 @@ def fly_graph(args, ac, man) -> int:
         mode = "real time" if args.realtime else "fast-time lockstep"
         print(f"{man.name} on {ac.name} through the node graph ({mode}); recording to {bag}",
               flush=True)
-    try:
-        result = run_card([entry_of(man)], args.aircraft, bag, dt_s=args.dt,
-                          realtime=args.realtime, quiet=bool(args.json),
-                          on_metrics=None if args.json else print_metrics_line)
-    except LaunchError as exc:
-        fail(str(exc))
-    report_problems(result)
+    result = run_graph(lambda: run_card([entry_of(man)], args.aircraft, bag, dt_s=args.dt,
+                                        realtime=args.realtime, quiet=bool(args.json),
+                                        on_metrics=None if args.json else print_metrics_line))
     if result.interrupted:
         return 130
     summaries = summaries_from_bag(bag, result, recover=not result.ok)

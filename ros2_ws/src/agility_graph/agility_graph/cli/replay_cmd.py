@@ -27,8 +27,8 @@ def register(sub) -> None:
 def run(args) -> int:
     from agility_metrics.bag.reader import open_bag, read_run
 
-    from agility_graph.cli.graph_runs import print_metrics_line, report_problems, run_summaries
-    from agility_graph.launcher import LaunchError, replay
+    from agility_graph.cli.graph_runs import print_metrics_line, run_graph, run_summaries
+    from agility_graph.launcher import replay
 
     if not (math.isfinite(args.rate) and 0.0 <= args.rate <= 1000.0):
         fail(f"--rate={args.rate!r} is out of range; allowed: 0 (as fast as possible) .. 1000")
@@ -44,12 +44,9 @@ def run(args) -> int:
         print(f"replaying {bag} ({n} maneuver(s), rate {args.rate:g}"
               f"{', recovered' if b.recovered else ''})", flush=True)
 
-    try:
-        result = replay(bag, rate=args.rate, recover=args.recover, quiet=bool(args.json),
-                        on_metrics=None if args.json else print_metrics_line)
-    except LaunchError as exc:
-        fail(str(exc))
-    report_problems(result)
+    result = run_graph(lambda: replay(bag, rate=args.rate, recover=args.recover,
+                                      quiet=bool(args.json),
+                                      on_metrics=None if args.json else print_metrics_line))
     if result.interrupted:
         return 130
     summaries = run_summaries(b, result)
