@@ -27,7 +27,7 @@ from agility_metrics.maneuver_metrics import (
     metric_context,
 )
 from agility_metrics.metrics.registry import CATCH_ALL as REGISTRY_CATCH_ALL
-from agility_metrics.metrics.registry import NODE_FAMILIES, node_family
+from agility_metrics.metrics.registry import NODE_FAMILIES, REGISTRY, node_family
 from agility_msgs.msg import AgilityMetric, AgilityMetricArray, AircraftState, ManeuverEvent
 from agility_sim.card import aircraft_from_info, card_from_info
 from agility_sim.errors import InputRangeError
@@ -43,6 +43,9 @@ from agility_graph.qos import EVENT, METRIC, METRICS, RUN_INFO, STATE
 FAMILIES = NODE_FAMILIES
 #: the family that also takes every metric without a registry row
 CATCH_ALL = REGISTRY_CATCH_ALL
+#: the instantaneous Herbst values the herbst node publishes while a maneuver flies
+HERBST_INSTANT = ("herbst_axial_instant_mps3", "herbst_turn_instant_rad_s2",
+                  "herbst_pitch_instant_rad_s2")
 
 
 def family_of(name: str) -> str:
@@ -133,9 +136,8 @@ class MetricNode(GraphNode):
         h = history_from_msgs(buf[-3:])
         values = herbst_point(h, -1)
         stamp = buf[-1].header.stamp
-        for name, units, v in zip(("herbst_axial_instant_mps3", "herbst_turn_instant_rad_s2",
-                                   "herbst_pitch_instant_rad_s2"),
-                                  ("m/s^3", "rad/s^2", "rad/s^2"), values, strict=True):
+        for name, v in zip(HERBST_INSTANT, values, strict=True):
+            units = REGISTRY[name].units
             m = AgilityMetric(name=name, value=float(v), units=units, valid=bool(v == v),
                               reason="instantaneous (causal differences)",
                               maneuver=self.name_of(i), maneuver_index=i,
