@@ -21,7 +21,16 @@ ORDER = ("f16", "f15", "t38")
 
 
 def main(names: list[str]) -> int:
-    """Regenerate the sections of ``names`` (default all); the others are kept."""
+    """Regenerate the sections of ``names`` (default all); the others are kept (the page
+    is read after the runs, so runs of different aircraft may overlap)."""
+    fresh = {}
+    for name in names or ORDER:
+        t0 = time.perf_counter()
+        ac = load_aircraft(name)
+        model = Model(yaml.safe_load(ac.text)["jsbsim"]["model"])
+        rows = validate(model, ac)
+        fresh[name] = f"### {ac.name}\n\n" + markdown(rows)
+        print(f"{name}: {time.perf_counter() - t0:.0f} s", file=sys.stderr)
     text = DOC.read_text()
     head, rest = text.split(BEGIN)
     body, tail = rest.split(END)
@@ -29,13 +38,7 @@ def main(names: list[str]) -> int:
     for chunk in body.split("<!-- aircraft: ")[1:]:
         key, _, md = chunk.partition(" -->")
         sections[key] = md.strip("\n")
-    for name in names or ORDER:
-        t0 = time.perf_counter()
-        ac = load_aircraft(name)
-        model = Model(yaml.safe_load(ac.text)["jsbsim"]["model"])
-        rows = validate(model, ac)
-        sections[name] = f"### {ac.name}\n\n" + markdown(rows)
-        print(f"{name}: {time.perf_counter() - t0:.0f} s", file=sys.stderr)
+    sections.update(fresh)
     keys = [k for k in ORDER if k in sections] + [k for k in sections if k not in ORDER]
     body = "".join(f"\n<!-- aircraft: {k} -->\n{sections[k]}\n" for k in keys)
     DOC.write_text(head + BEGIN + body + END + tail)
