@@ -654,9 +654,9 @@ def check_command_line(argv: list[str]) -> Outcome:
                     code = common.run_guarded(args.func, args)
             except SystemExit as exc:
                 code = exc.code if isinstance(exc.code, int) else 1
+        notes = ("agility correlate: ", "agility reduce: warning", "agility study: ")
         lines = [ln for ln in err.getvalue().splitlines() if ln.strip()
-                 and not ln.startswith("agility correlate: ")
-                 and not ln.startswith("agility reduce: warning")]
+                 and (" error: " in ln or not ln.startswith(notes))]
         if "Traceback" in err.getvalue():
             raise RuntimeError(err.getvalue())
         if code == 2 and len(lines) != 1 and "--help" not in argv:

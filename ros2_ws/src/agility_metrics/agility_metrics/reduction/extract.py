@@ -301,10 +301,17 @@ def _metric_dict(m, stamp: float, node: str = "") -> dict:
 
 def _metrics(bag, topic: str, issues: list[str]) -> list[dict]:
     out = []
+    bad = 0
     for log_ns, m in _deserialize(bag, topic, issues):
-        stamp = _stamp(m, log_ns)
-        if hasattr(m, "metrics"):
-            out += [_metric_dict(x, stamp, str(getattr(m, "node", ""))) for x in m.metrics]
-        elif hasattr(m, "name") and hasattr(m, "value"):
-            out.append(_metric_dict(m, stamp))
+        try:  # a damaged or foreign definition may lack fields: that message is unusable
+            stamp = _stamp(m, log_ns)
+            if hasattr(m, "metrics"):
+                out += [_metric_dict(x, stamp, str(getattr(m, "node", ""))) for x in m.metrics]
+            elif hasattr(m, "name") and hasattr(m, "value"):
+                out.append(_metric_dict(m, stamp))
+        except (AttributeError, TypeError, ValueError):
+            bad += 1
+    if bad:
+        issues.append(f"{topic}: {bad} live-metric messages lack the AgilityMetric fields; "
+                      "ignored")
     return out
