@@ -13,6 +13,9 @@ from agility_metrics.sweep import charts
 from agility_metrics.sweep.analysis import PREDICTS_R, _values, analyse
 from agility_metrics.sweep.spec import SweepSpec
 
+#: metrics shown in the sensitivity heat map (the most sensitive; all are in the CSVs)
+MAX_HEATMAP_METRICS = 40
+
 
 def _f(v, fmt: str = "{:.3g}") -> str:
     return fmt.format(v) if isinstance(v, (int, float)) and math.isfinite(v) else "-"
@@ -61,17 +64,25 @@ def write_report(spec: SweepSpec, table: pa.Table, out: str | Path) -> Path:
     sel = [r for r in rows if r["aircraft"] == aircraft0]
     varying = {r["response"] for r in sel if math.isfinite(r[key])}
     outs = [o for o in charts.key_outputs(table.column_names, labels) if o in varying]
-    # sensitivity heat map: parameters x key outputs and the metrics
+    # sensitivity heat map: key outputs and the metrics (rows) x parameters, the metrics
+    # ranked by their largest sensitivity; colours clipped at the 95th percentile of |value|
     resp = outs + sorted({r["response"] for r in sel if r["kind"] == "metric"})
     if sel and resp:
-        mat = np.full((len(params), len(resp)), np.nan)
+        mat = np.full((len(resp), len(params)), np.nan)
         for r in sel:
             if r["response"] in resp:
-                mat[params.index(r["parameter"]), resp.index(r["response"])] = r[key]
-        lim = float(np.nanmax(np.abs(mat))) if np.any(np.isfinite(mat)) else 1.0
+                mat[resp.index(r["response"]), params.index(r["parameter"])] = r[key]
+        big = np.nan_to_num(np.nanmax(np.abs(np.where(np.isfinite(mat), mat, 0.0)), axis=1))
+        keep = [i for i in range(len(resp)) if i < len(outs) or big[i] > 0]
+        mets_ranked = sorted((i for i in keep if i >= len(outs)), key=lambda i: -big[i])
+        rows_shown = [i for i in keep if i < len(outs)] + mets_ranked[:MAX_HEATMAP_METRICS]
+        mat = mat[rows_shown]
+        finite = np.abs(mat[np.isfinite(mat)])
+        lim = float(np.percentile(finite, 95)) if finite.size else 1.0
         lim = lim if lim > 0 else 1.0
-        charts.heatmap(mat, params, resp, f"{key_label} ({aircraft0})",
-                       rdir / "sensitivity_heatmap.png", -lim, lim, key_label)
+        charts.heatmap(mat, [resp[i] for i in rows_shown], params,
+                       f"{key_label} ({aircraft0})", rdir / "sensitivity_heatmap.png",
+                       -lim, lim, key_label)
         md += ["## Sensitivities", "", "![sensitivities](sensitivity_heatmap.png)", ""]
     if sel and outs:
         tv = {o: {r["parameter"]: r[key] for r in sel if r["response"] == o} for o in outs}
