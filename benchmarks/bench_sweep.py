@@ -5,8 +5,8 @@ Measures, in one run on this machine:
 * ``--designs`` (default 10,000) combat-cycle designs (Latin hypercube over thrust, wing
   area, weight and C_Lmax; point metrics too) on a LocalCluster of 1 and of 2 worker
   processes: designs/s, and the scaling 2 workers / 1 worker (ideal 2x on two idle cores);
-* the serial run of a sample of the same partitions in this process, the anchor the
-  cluster's rate is scaled by (cluster designs/s over serial designs/s);
+* the serial run of one partition of the same designs in this process, just before each
+  cluster run, the anchor the cluster's rate is scaled by (cluster over serial designs/s);
 * the thesis's study as a sweep (the bundled ``thesis`` spec, 29 designs x 9 maneuvers)
   on 2 workers against the current headless ``study`` matrix (121 runs, records only,
   2 jobs): wall times and their ratio, flights per second of each.
@@ -75,18 +75,18 @@ def main() -> int:
         spec = combat_cycle_spec(args.designs, args.batch)
         sample = combat_cycle_spec(args.batch, args.batch)
         run_sweep(sample, work / "warm", progress=False)
-        t0 = time.perf_counter()
-        run_sweep(sample, work / "serial", progress=False)
-        serial = args.batch / (time.perf_counter() - t0)
-        print(f"serial, one process: {serial:7.1f} designs/s (one partition of {args.batch}; "
-              f"{_load()})")
         rates = {}
         for w in (1, 2):
+            # the anchor just before each cluster run: the load here changes by the minute
+            t0 = time.perf_counter()
+            run_sweep(sample, work / f"serial{w}", progress=False)
+            serial = args.batch / (time.perf_counter() - t0)
             rate, wall = _on_cluster(spec, work / f"w{w}", w)
             rates[w] = rate
             print(f"LocalCluster {w} worker(s): {args.designs} combat-cycle designs, "
-                  f"{rate:7.1f} designs/s = x{rate / serial:4.2f} serial "
-                  f"({wall:6.1f} s with the cluster's start; {_load()})")
+                  f"{rate:7.1f} designs/s = x{rate / serial:4.2f} serial in one process "
+                  f"({serial:5.1f} designs/s, {args.batch} designs); {wall:6.1f} s with the "
+                  f"cluster's start; {_load()}")
         print(f"scaling 1 -> 2 workers: x{rates[2] / rates[1]:4.2f} (ideal x2.00)")
         if not args.skip_study:
             _study(work)
