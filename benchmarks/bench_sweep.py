@@ -7,9 +7,9 @@ Measures, in one run on this machine:
   processes: designs/s, and the scaling 2 workers / 1 worker (ideal 2x on two idle cores);
 * the serial run of one partition of the same designs in this process, just before each
   cluster run, the anchor the cluster's rate is scaled by (cluster over serial designs/s);
-* the thesis's study as a sweep (the bundled ``thesis`` spec, 29 designs x 9 maneuvers)
-  on 2 workers against the current headless ``study`` matrix (121 runs, records only,
-  2 jobs): wall times and their ratio, flights per second of each.
+* the thesis's study as a sweep (the bundled ``thesis`` spec: 29 designs, each trajectory
+  flown for the variations of its tables) on 2 workers against the current headless
+  ``study`` matrix (121 runs, records only, 2 jobs): wall times and their ratio.
 
 A benchmark, not a test: ratios, no asserted times; other load on the machine lowers
 every number (each line says the load average when it was measured).
@@ -27,7 +27,7 @@ import tempfile
 import time
 from pathlib import Path
 
-from agility_metrics.sweep.run import local_client, run_sweep
+from agility_metrics.sweep.run import local_client, read_table, run_sweep
 from agility_metrics.sweep.spec import load_spec, parse_spec
 
 
@@ -66,7 +66,7 @@ def _on_cluster(spec, out: Path, workers: int) -> tuple[float, float]:
 
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    ap.add_argument("--designs", type=int, default=10_000)
+    ap.add_argument("--designs", type=int, default=10_000, help="0: the study comparison only")
     ap.add_argument("--batch", type=int, default=250, help="designs per task")
     ap.add_argument("--skip-study", action="store_true")
     args = ap.parse_args()
@@ -76,7 +76,7 @@ def main() -> int:
         sample = combat_cycle_spec(args.batch, args.batch)
         run_sweep(sample, work / "warm", progress=False)
         rates = {}
-        for w in (1, 2):
+        for w in ((1, 2) if args.designs > 0 else ()):
             # the anchor just before each cluster run: the load here changes by the minute
             t0 = time.perf_counter()
             run_sweep(sample, work / f"serial{w}", progress=False)
@@ -87,7 +87,8 @@ def main() -> int:
                   f"{rate:7.1f} designs/s = x{rate / serial:4.2f} serial in one process "
                   f"({serial:5.1f} designs/s, {args.batch} designs); {wall:6.1f} s with the "
                   f"cluster's start; {_load()}")
-        print(f"scaling 1 -> 2 workers: x{rates[2] / rates[1]:4.2f} (ideal x2.00)")
+        if rates:
+            print(f"scaling 1 -> 2 workers: x{rates[2] / rates[1]:4.2f} (ideal x2.00)")
         if not args.skip_study:
             _study(work)
     finally:
@@ -114,11 +115,12 @@ def _study(work: Path) -> None:
         client.close()
         cluster.close()
     t_sweep = time.perf_counter() - t0
-    flights = res.designs * len(thesis.maneuvers)
+    flights = int(sum(sum(read_table(work / "thesis").column(f"{m.label}.completed")
+                              .to_pylist()) for m in thesis.maneuvers))
     print(f"study (headless, 2 jobs, records only): {len(specs)} runs in {t_study:6.1f} s "
           f"({len(specs) / t_study:5.2f} runs/s; {_load()})")
-    print(f"thesis spec (LocalCluster 2 workers, start included): {res.designs} designs x "
-          f"{len(thesis.maneuvers)} maneuvers = {flights} flights in {t_sweep:6.1f} s "
+    print(f"thesis spec (LocalCluster 2 workers, start included): {res.designs} designs, "
+          f"{len(thesis.maneuvers)} maneuvers, {flights} flights in {t_sweep:6.1f} s "
           f"({flights / t_sweep:5.2f} flights/s)")
     print(f"thesis spec / study wall time: x{t_sweep / t_study:4.2f} "
           f"(flights per second x{flights / t_sweep / (len(specs) / t_study):4.2f})")

@@ -278,3 +278,27 @@ def test_the_thesis_spec_flies_the_studys_runs(tmp_path):
         want = trajectory_outputs(fly_one(study[rid], ac).history)
         for k in ("time_s", "downrange_m", "altitude_m", "energy_ratio"):
             assert t[f"t3.out.{k}"][i] == pytest.approx(want[k], rel=1e-9), (rid, k)
+
+
+def test_a_maneuver_only_for_some_parameters(tmp_path):
+    """``only``: flown for the baseline and the designs varying the listed parameters; the
+    others are null, not valid, and say why."""
+    from agility_metrics.sweep.run import read_table, run_sweep
+
+    d = _spec(design={"method": "one_at_a_time"}, point_metrics="none",
+              maneuvers=[{"name": "combat_cycle", "label": "cc", "only": ["thrust_scale"],
+                          "params": {"heading_change_deg": 20}}],
+              parameters=[{"name": "thrust_scale", "levels_pct": [10]},
+                          {"name": "weight_scale", "levels_pct": [10]}],
+              run={"dt_s": 0.02})
+    s = parse_spec(d, "only.yaml")
+    run_sweep(s, tmp_path)
+    t = read_table(tmp_path).to_pydict()
+    assert t["oat_parameter"] == ["baseline", "thrust_scale", "weight_scale"]
+    assert t["cc.completed"] == [True, True, False]
+    assert t["cc.error"] == ["", "", "not flown: only for thrust_scale"]
+    assert t["cc.out.time_s"][2] is None and not t["cc.out.time_s.valid"][2]
+    assert t["cc.out.time_s"][0] is not None
+    bad = _spec(maneuvers=[{"name": "combat_cycle", "only": ["thrust_scale"]}])
+    with pytest.raises(SpecError, match="maneuvers.0..only: only for design.method"):
+        parse_spec(bad, "x")

@@ -93,10 +93,20 @@ def _payload(spec: SweepSpec, designs: dict, p: Partition) -> tuple[str, np.ndar
     return aircraft, np.asarray(designs["design_id"])[p.rows], factors_of(spec, designs, p.rows)
 
 
-def _task(spec: SweepSpec, what: str, aircraft: str, design_id, factors: dict) -> pa.Table:
+def _mask(spec: SweepSpec, designs: dict, c: Piece):
+    """The designs of a piece its maneuver is flown for (None: all)."""
+    m = next((m for m in spec.maneuvers if m.label == c.what), None)
+    if m is None or not m.only:
+        return None
+    varied = np.asarray(designs["oat_parameter"], dtype=object)[c.partition.rows]
+    return np.isin(varied, ("baseline", *m.only))
+
+
+def _task(spec: SweepSpec, what: str, aircraft: str, design_id, factors: dict,
+          mask=None) -> pa.Table:
     from agility_metrics.sweep.tasks import fly_piece
 
-    return fly_piece(spec, what, aircraft, design_id, factors)
+    return fly_piece(spec, what, aircraft, design_id, factors, mask)
 
 
 def _write_atomic(table: pa.Table, path: Path) -> None:
@@ -188,7 +198,8 @@ def run_sweep(spec: SweepSpec, out: str | Path, client=None, resume: bool = Fals
     try:
         if client is None:
             for c in todo:
-                done(c, _task(spec, c.what, *_payload(spec, designs, c.partition)))
+                done(c, _task(spec, c.what, *_payload(spec, designs, c.partition),
+                              _mask(spec, designs, c)))
         elif todo:
             _run_dask(client, spec, designs, todo, done, res)
     finally:
@@ -209,7 +220,7 @@ def _run_dask(client, spec, designs, todo: list[Piece], done, res: SweepResult) 
         i = c.partition.index
         if i not in payloads:
             payloads[i] = _payload(spec, designs, c.partition)
-        fut = client.submit(_task, spec_f, c.what, *payloads[i],
+        fut = client.submit(_task, spec_f, c.what, *payloads[i], _mask(spec, designs, c),
                             key=f"sweep-{spec.digest()}-{c.name}-{os.getpid()}",
                             retries=TASK_RETRIES)
         futs[fut] = c

@@ -47,6 +47,9 @@ class ManeuverSpec:
     params: dict[str, float]
     mach: float | None = None  #: its own initial Mach (default: the spec's condition)
     altitude_ft: float | None = None
+    #: one-at-a-time: flown only for the baseline and the designs varying these parameter
+    #: labels (empty: every design)
+    only: tuple[str, ...] = ()
 
 
 @dataclass(frozen=True)
@@ -155,7 +158,8 @@ def _maneuvers(c: _Checker, raw) -> tuple[ManeuverSpec, ...]:
         key = f"maneuvers[{i}]"
         if isinstance(m, str):
             m = {"name": m}
-        c.mapping(m, key, ("name", "label", "params", "mach", "altitude_ft"), ("name",))
+        c.mapping(m, key, ("name", "label", "params", "mach", "altitude_ft", "only"),
+                  ("name",))
         name = c.choice(m["name"], f"{key}.name", tuple(MANEUVERS))
         label = c.name(m.get("label", name), f"{key}.label")
         if label in labels:
@@ -179,8 +183,11 @@ def _maneuvers(c: _Checker, raw) -> tuple[ManeuverSpec, ...]:
                 if "mach" in m else None)
         alt = (c.number(m["altitude_ft"], f"{key}.altitude_ft", *CONDITIONS["altitude_ft"])
                if "altitude_ft" in m else None)
+        only = m.get("only", [])
+        if not isinstance(only, list) or not all(isinstance(x, str) for x in only):
+            raise c.fail(f"{key}.only", "expected a list of parameter labels")
         out.append(ManeuverSpec(name, label, {k: float(v) for k, v in params.items()},
-                                mach, alt))
+                                mach, alt, tuple(only)))
     return tuple(out)
 
 
@@ -260,6 +267,12 @@ def parse_spec(data, source: str = "<spec>") -> SweepSpec:
     seed = c.integer(design.get("seed", 0), "design.seed", 0, 2**32 - 1)
     maneuvers = _maneuvers(c, data["maneuvers"])
     params = _parameters(c, data["parameters"], method)
+    labels = [p.label for p in params]
+    for i, m in enumerate(maneuvers):
+        if m.only and method != "one_at_a_time":
+            raise c.fail(f"maneuvers[{i}].only", "only for design.method one_at_a_time")
+        for x in m.only:
+            c.choice(x, f"maneuvers[{i}].only", labels)
     names = [p.name for p in params]
     for p in params:
         if p.name in CONDITIONS and method != "one_at_a_time" and names.count(p.name) > 1:

@@ -177,16 +177,46 @@ def pieces(spec: SweepSpec) -> list[str]:
     return [m.label for m in spec.maneuvers] + ([POINT] if spec.point_metrics else [])
 
 
-def fly_piece(spec: SweepSpec, piece: str, aircraft: str, design_id, factors: dict
-              ) -> pa.Table:
+def _fill(name: str, n: int):
+    if name.endswith((".valid", ".completed")):
+        return np.zeros(n, dtype=bool)
+    if name.endswith((".reason", ".error")):
+        return [""] * n
+    return np.full(n, np.nan)
+
+
+def fly_piece(spec: SweepSpec, piece: str, aircraft: str, design_id, factors: dict,
+              mask=None) -> pa.Table:
     """One piece of a partition (designs of one aircraft): one maneuver flown as a batch
-    and measured, or the point metrics; its Arrow table (``design_id`` and its columns)."""
+    and measured, or the point metrics; its Arrow table (``design_id`` and its columns).
+    ``mask`` selects the designs a maneuver is flown for (``only``); the others are null,
+    not valid, with ``L.error`` saying why."""
     ac = _aircraft(aircraft)
-    cols: dict = {"design_id": np.asarray(design_id, dtype=np.int64)}
+    ids = np.asarray(design_id, dtype=np.int64)
+    cols: dict = {"design_id": ids}
     if piece == POINT:
         point_columns(spec, ac, factors, cols)
     else:
         m = next(m for m in spec.maneuvers if m.label == piece)
-        fly_maneuver(spec, m, ac, factors, cols)
+        sel = np.ones(ids.size, bool) if mask is None else np.asarray(mask, bool)
+        sub: dict = {"design_id": ids[sel]}
+        f_sub = {k: np.asarray(v)[sel] for k, v in factors.items()}
+        if sel.any():
+            fly_maneuver(spec, m, ac, f_sub, sub)
+        else:  # the columns every flight has, for none of them
+            sub.update({f"{m.label}.{k}": _fill(f"{m.label}.{k}", 0)
+                        for k in ("completed", "reason", "error")})
+        idx = np.flatnonzero(sel)
+        for name, v in sub.items():
+            if name == "design_id":
+                continue
+            full = _fill(name, ids.size)
+            for j, i in enumerate(idx):
+                full[i] = v[j]
+            cols[name] = full
+        if not sel.all():
+            err = cols[f"{m.label}.error"]
+            for i in np.flatnonzero(~sel):
+                err[i] = f"not flown: only for {', '.join(m.only)}"
     # NaN (no value: a loop-top output of a flight without a loop top) is stored as null
     return pa.table({k: pa.array(v, from_pandas=True) for k, v in cols.items()})
