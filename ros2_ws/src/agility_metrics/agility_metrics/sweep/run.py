@@ -21,6 +21,7 @@ import json
 import os
 import sys
 import time
+import uuid
 from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -214,6 +215,9 @@ def _run_dask(client, spec, designs, todo: list[Piece], done, res: SweepResult) 
     from distributed import as_completed
 
     spec_f = client.scatter(spec, broadcast=True)
+    # keys unique to this run: a key of an earlier, cancelled run may still be being
+    # forgotten by the scheduler, and a new task under it would come back cancelled
+    run_id = uuid.uuid4().hex[:12]
     futs = {}
     payloads: dict[int, tuple] = {}
     for c in todo:
@@ -221,7 +225,7 @@ def _run_dask(client, spec, designs, todo: list[Piece], done, res: SweepResult) 
         if i not in payloads:
             payloads[i] = _payload(spec, designs, c.partition)
         fut = client.submit(_task, spec_f, c.what, *payloads[i], _mask(spec, designs, c),
-                            key=f"sweep-{spec.digest()}-{c.name}-{os.getpid()}",
+                            key=f"sweep-{spec.digest()}-{c.name}-{run_id}",
                             retries=TASK_RETRIES)
         futs[fut] = c
     try:
