@@ -113,7 +113,7 @@ def test_resume_flies_only_the_missing_designs(spec, serial, client, tmp_path):
     complete = {n[:10] for n in on_disk if sum(m[:10] == n[:10] for m in on_disk) == 2}
     assert all(pq.read_metadata(tmp_path / "partitions" / n).num_rows == 2 for n in on_disk)
     res = run_sweep(spec, tmp_path, client=client, resume=True)
-    assert res.flown_tasks == 8 - 3
+    assert res.flown_tasks == 8 - 3, res.failed
     assert res.reused_designs == 2 * len(complete) and res.flown_designs == 8 - 2 * len(complete)
     _same(tmp_path, serial)
     again = run_sweep(spec, tmp_path, client=client, resume=True)

@@ -13,11 +13,10 @@ import pytest
 import yaml
 from agility_metrics.sweep import analysis
 from agility_metrics.sweep.design import build_designs, design_count, factors_of
-from agility_metrics.sweep.scaling import flight_aircraft
+from agility_metrics.sweep.scaling import groups, scaled_aircraft
 from agility_metrics.sweep.spec import EXAMPLE, SpecError, load_spec, parse_spec
 from agility_sim.aircraft import load_aircraft, parse_aircraft
 from agility_sim.maneuvers import build_maneuver, fly
-from agility_sim.state import Design
 from agility_sim.units import LBF_N
 from conftest import AGILITY
 
@@ -136,21 +135,20 @@ def test_cl_max_and_n_max_scales_match_an_edited_aircraft_file():
     ac = load_aircraft("f99a")
     scales = [(1.0, 1.0), (0.85, 1.0), (1.0, 0.5), (1.1, 0.6)]
     man = build_maneuver("combat_cycle", {"heading_change_deg": 45.0})
-    cl = np.array([s[0] for s in scales])
-    nm = np.array([s[1] for s in scales])
-    batch = fly(man, flight_aircraft(ac, cl, nm), mach=np.full(4, 0.5),
-                design=Design(*(np.ones(4),) * 5), weight_lb=np.zeros(4))
     peak_g = []
-    for i, (c, n) in enumerate(scales):
-        one = fly(man, _edited_aircraft(c, n), mach=0.5)
-        hb, h1 = batch.single(i), one.single(0)
-        assert hb["time_s"].size == h1["time_s"].size
+    for c, n in scales:
+        ours = fly(man, scaled_aircraft(ac, c, n), mach=0.5).single(0)
+        want = fly(man, _edited_aircraft(c, n), mach=0.5).single(0)
+        assert ours["time_s"].size == want["time_s"].size
         for k in ("load_factor", "true_airspeed_mps", "heading_rad"):
-            np.testing.assert_allclose(hb[k], h1[k], rtol=1e-9, atol=1e-9)
-        peak_g.append(float(np.max(hb["normal_load_factor"])))
+            np.testing.assert_allclose(ours[k], want[k], rtol=1e-12, atol=1e-12)
+        peak_g.append(float(np.max(ours["normal_load_factor"])))
     # less C_Lmax or less n_max: less g in the max-g turn; n_max 0.5 x 10 = 5 holds
     assert peak_g[1] < peak_g[0] and peak_g[2] < peak_g[0]
     assert peak_g[2] == pytest.approx(0.5 * ac.load_factor_max, abs=0.01)
+    got = groups([1.0, 0.9, 1.0, 0.9], [1.0, 1.0, 1.0, 0.8])
+    assert [(k, r.tolist()) for k, r in got] == [((1.0, 1.0), [0, 2]), ((0.9, 1.0), [1]),
+                                                 ((0.9, 0.8), [3])]
 
 
 def test_weight_scale_is_the_files_weight_times_the_scale():

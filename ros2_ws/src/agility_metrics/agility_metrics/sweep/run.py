@@ -214,9 +214,10 @@ def run_sweep(spec: SweepSpec, out: str | Path, client=None, resume: bool = Fals
 def _run_dask(client, spec, designs, todo: list[Piece], done, res: SweepResult) -> None:
     from distributed import as_completed
 
-    spec_f = client.scatter(spec, broadcast=True)
-    # keys unique to this run: a key of an earlier, cancelled run may still be being
-    # forgotten by the scheduler, and a new task under it would come back cancelled
+    # keys unique to this run (the scattered spec's too, hash=False): a key of an earlier,
+    # cancelled run may still be being forgotten by the scheduler, and a new task under it
+    # would come back cancelled
+    spec_f = client.scatter(spec, broadcast=True, hash=False)
     run_id = uuid.uuid4().hex[:12]
     futs = {}
     payloads: dict[int, tuple] = {}

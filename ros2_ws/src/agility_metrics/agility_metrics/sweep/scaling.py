@@ -1,13 +1,13 @@
 """Aircraft-file scale factors the core's :class:`agility_sim.state.Design` does not hold.
 
 The core scales thrust, wing area, roll rate, g onset and spool time per aircraft of a
-batch (``Design``) and takes the weight per aircraft. C_Lmax and n_max are scaled here, on
-a copy of the :class:`Aircraft`: its C_Lmax table row is multiplied by ``cl_max_scale``
-and its ``load_factor_max`` by ``n_max_scale`` (floats, or arrays of the batch's shape,
-which every use in the core broadcasts against). For the point metrics, which take no
-``Design``, :func:`point_aircraft` also scales the roll-rate table (the spool-time scale
-goes to the axial agility's own ``spool_time_scale``: see
-:func:`agility_metrics.sweep.tasks.point_columns`).
+batch (``Design``) and takes the weight per aircraft; its compiled kernels take one
+aircraft model per batch. C_Lmax and n_max are therefore scaled on a copy of the
+:class:`Aircraft` (its C_Lmax table row and ``load_factor_max``), one copy per distinct
+pair of scales, and the designs of a batch that share a pair fly together
+(:func:`groups`). For the point metrics, which take no ``Design``, the copy's roll-rate
+table is scaled too (the spool-time scale goes to the axial agility's own
+``spool_time_scale``: :func:`agility_metrics.sweep.tasks.point_columns`).
 """
 
 from __future__ import annotations
@@ -16,62 +16,32 @@ from dataclasses import replace
 
 import numpy as np
 from agility_sim.aircraft import AERO_FIELDS, Aircraft
+from agility_sim.tables import Table1D, Table2D
 
 CL_MAX_ROW = AERO_FIELDS.index("cl_max")
 
 
-class ScaledTable:
-    """A table whose quantity ``row`` is multiplied by ``scale`` (float or batch array)."""
-
-    def __init__(self, table, row: int, scale) -> None:
-        self.table = table
-        self.row = row
-        self.scale = scale
-        for a in ("x", "y", "z"):
-            if hasattr(table, a):
-                setattr(self, a, getattr(table, a))
-
-    def fields(self, *args):
-        values, clamped = self.table.fields(*args)
-        values = list(values)
-        values[self.row] = values[self.row] * self.scale
-        return values, clamped
-
-    def __call__(self, *args):
-        """As the table's own call: (values, clamped), values of shape (k, *shape) for a
-        stacked table and of the points' shape for a single quantity."""
-        values, clamped = self.fields(*args)
-        values = np.stack(np.broadcast_arrays(*values))
-        t = self.table
-        lead = t.z.shape[:-2] if hasattr(t, "z") else t.y.shape[:-1]
-        return values.reshape(lead + values.shape[1:]), clamped
-
-
-def _plain(x):
-    a = np.asarray(x, dtype=float)
-    if a.ndim == 0 or np.all(a == a.flat[0]):
-        v = float(a.flat[0])
-        return v, v == 1.0
-    return a, False
-
-
-def flight_aircraft(ac: Aircraft, cl_max_scale=1.0, n_max_scale=1.0) -> Aircraft:
-    """The aircraft flown by a batch whose C_Lmax and n_max are scaled per aircraft."""
-    cl, cl_one = _plain(cl_max_scale)
-    nm, nm_one = _plain(n_max_scale)
-    changes = {}
-    if not cl_one:
-        changes["aero"] = ScaledTable(ac.aero, CL_MAX_ROW, cl)
-    if not nm_one:
-        changes["load_factor_max"] = ac.load_factor_max * nm
+def scaled_aircraft(ac: Aircraft, cl_max_scale: float = 1.0, n_max_scale: float = 1.0,
+                    roll_rate_scale: float = 1.0) -> Aircraft:
+    """``ac`` with its C_Lmax table, n_max and roll-rate limit table scaled."""
+    changes: dict = {}
+    if cl_max_scale != 1.0:
+        y = np.array(ac.aero.y, dtype=float)
+        y[CL_MAX_ROW] *= cl_max_scale
+        changes["aero"] = Table1D(ac.aero.x, y)
+    if n_max_scale != 1.0:
+        changes["load_factor_max"] = ac.load_factor_max * n_max_scale
+    if roll_rate_scale != 1.0:
+        t = ac.roll_rate_max_rad_s
+        changes["roll_rate_max_rad_s"] = Table2D(t.x, t.y, np.asarray(t.z) * roll_rate_scale)
     return replace(ac, **changes) if changes else ac
 
 
-def point_aircraft(ac: Aircraft, f: dict) -> Aircraft:
-    """The aircraft of the point metrics of designs with factors ``f`` (batch arrays):
-    C_Lmax, n_max and the roll-rate limit scaled."""
-    out = flight_aircraft(ac, f["cl_max_scale"], f["n_max_scale"])
-    rr, rr_one = _plain(f["roll_rate_scale"])
-    if rr_one:
-        return out
-    return replace(out, roll_rate_max_rad_s=ScaledTable(ac.roll_rate_max_rad_s, 0, rr))
+def groups(*scales) -> list[tuple[tuple[float, ...], np.ndarray]]:
+    """The designs of a batch by their distinct tuple of scales (arrays of one length):
+    [(scales, row indices)], in order of first appearance."""
+    cols = [np.asarray(s, dtype=float) for s in scales]
+    out: dict[tuple[float, ...], list[int]] = {}
+    for i in range(cols[0].size):
+        out.setdefault(tuple(float(c[i]) for c in cols), []).append(i)
+    return [(k, np.array(v, dtype=np.intp)) for k, v in out.items()]

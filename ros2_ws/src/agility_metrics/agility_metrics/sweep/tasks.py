@@ -1,12 +1,11 @@
 """One sweep task: a batch of designs of one aircraft flown and measured, as an Arrow table.
 
-A task is one *piece* of a partition: one maneuver of the spec, flown once for the whole
-batch with the vectorised core
-(:func:`agility_sim.maneuvers.fly` over per-aircraft Mach, altitude, weight and
-:class:`~agility_sim.state.Design` scales; C_Lmax and n_max through
-:mod:`agility_metrics.sweep.scaling`). A batch the core refuses is flown design by
-design, so one bad design costs only its own row's values; or the partition's point
-metrics, in one vectorised call. The metrics come from the
+A task is one *piece* of a partition: one maneuver of the spec, flown for the whole
+batch with the vectorised core (:func:`agility_sim.maneuvers.fly` over per-aircraft Mach,
+altitude, weight and :class:`~agility_sim.state.Design` scales; the designs that share
+their C_Lmax and n_max scales fly as one batch, :mod:`agility_metrics.sweep.scaling`). A
+batch the core refuses is flown design by design, so one bad design costs only its own
+row's values. Or the partition's point metrics, vectorised. The metrics come from the
 metric library (``maneuver_metrics``, ``trajectory``, ``point_metrics``); nothing is
 computed here. Columns (SI, units in the names):
 
@@ -32,7 +31,7 @@ from agility_sim.maneuvers import build_maneuver, fly
 from agility_sim.state import Design
 from agility_sim.units import FT_M, LBF_N
 
-from agility_metrics.sweep.scaling import flight_aircraft, point_aircraft
+from agility_metrics.sweep.scaling import groups, scaled_aircraft
 from agility_metrics.sweep.spec import ManeuverSpec, SweepSpec
 
 #: keys of agility_metrics.trajectory.trajectory_outputs (loop-top ones only for loops)
@@ -53,12 +52,12 @@ def _condition(spec: SweepSpec, m: ManeuverSpec | None, f: dict, n: int):
 
 
 def _fly(m: ManeuverSpec, ac: Aircraft, f: dict, mach, alt, dt_s: float):
-    """The maneuver flown for designs ``f`` (batch arrays): a FlightRun."""
+    """The maneuver flown by ``ac`` (its C_Lmax and n_max already scaled) for designs ``f``
+    (batch arrays): a FlightRun."""
     man = build_maneuver(m.name, m.params)
     design = Design(**{k: man.params[k] * np.asarray(f[k], float) for k in DESIGN_SCALES})
     weight_lb = ac.weight_n / LBF_N * np.asarray(f["weight_scale"], float)
-    flown_ac = flight_aircraft(ac, f["cl_max_scale"], f["n_max_scale"])
-    return man, fly(man, flown_ac, dt_s, mach=mach, altitude_ft=alt, design=design,
+    return man, fly(man, ac, dt_s, mach=mach, altitude_ft=alt, design=design,
                     weight_lb=weight_lb)
 
 
@@ -73,7 +72,7 @@ def _measure(m: ManeuverSpec, man, ac: Aircraft, f1: dict, h: dict, events: list
         v = float(out.get(k, math.nan))
         cols[f"{m.label}.out.{k}"][i] = v
         cols[f"{m.label}.out.{k}.valid"][i] = ok and math.isfinite(v)
-    ac_i = flight_aircraft(ac, float(f1["cl_max_scale"]), float(f1["n_max_scale"]))
+    ac_i = scaled_aircraft(ac, f1["cl_max_scale"], f1["n_max_scale"])
     params = {**man.params, "thrust_scale": man.params["thrust_scale"] * f1["thrust_scale"],
               "wing_area_scale": man.params["wing_area_scale"] * f1["wing_area_scale"]}
     ctx = metric_context(ac_i, m.name, h, params=params)
@@ -96,18 +95,22 @@ def fly_maneuver(spec: SweepSpec, m: ManeuverSpec, ac: Aircraft, f: dict, cols: 
     for k in TRAJECTORY_KEYS:
         cols[f"{m.label}.out.{k}"] = [math.nan] * n
         cols[f"{m.label}.out.{k}.valid"] = [False] * n
-    try:
-        man, run = _fly(m, ac, f, mach, alt, spec.dt_s)
-        runs = [(run, i) for i in range(n)]
-    except (AgilityError, ValueError, FloatingPointError):
-        runs = []  # the batch refused: each design alone, so only the bad ones fail
-        for i in range(n):
-            fi = {k: np.asarray(v)[i:i + 1] for k, v in f.items()}
-            try:
-                man, r = _fly(m, ac, fi, mach[i:i + 1], alt[i:i + 1], spec.dt_s)
-                runs.append((r, 0))
-            except (AgilityError, ValueError, FloatingPointError) as exc:
-                runs.append((None, f"{type(exc).__name__}: {exc}"))
+    runs: list = [None] * n
+    for (cl, nm), rows in groups(f["cl_max_scale"], f["n_max_scale"]):
+        ac_g = scaled_aircraft(ac, cl, nm)
+        fg = {k: np.asarray(v)[rows] for k, v in f.items()}
+        try:
+            _, run = _fly(m, ac_g, fg, mach[rows], alt[rows], spec.dt_s)
+            for j, i in enumerate(rows):
+                runs[i] = (run, j)
+        except (AgilityError, ValueError, FloatingPointError):
+            for i in rows:  # the batch refused: each design alone, only the bad ones fail
+                fi = {k: np.asarray(v)[i:i + 1] for k, v in f.items()}
+                try:
+                    _, r = _fly(m, ac_g, fi, mach[i:i + 1], alt[i:i + 1], spec.dt_s)
+                    runs[i] = (r, 0)
+                except (AgilityError, ValueError, FloatingPointError) as exc:
+                    runs[i] = (None, f"{type(exc).__name__}: {exc}")
     for i, (r, j) in enumerate(runs):
         if r is None:
             cols[f"{m.label}.error"][i] = j
@@ -141,24 +144,32 @@ def point_columns(spec: SweepSpec, ac: Aircraft, f: dict, cols: dict) -> None:
           "thrust_scale": np.asarray(f["thrust_scale"], float),
           "wing_area_scale": np.asarray(f["wing_area_scale"], float)}
     cols["point.error"] = [""] * n
-    got: dict = {}
-    try:
-        ac_p = point_aircraft(ac, f)
-        with np.errstate(all="ignore"):
-            got = pm.point_metrics(ac_p, alt * FT_M, mach, **kw)
-            spool = np.asarray(f["spool_time_scale"], float)
-            for prefix, transition in AXIAL_KEYS.items():
-                if np.any(spool != 1.0) and f"{prefix}_mps2" in got:
-                    aa = pm.axial_agility_point(ac_p, alt * FT_M, mach, spool_time_scale=spool,
-                                                transition=transition, **kw)
-                    got[f"{prefix}_mps2"] = aa.value_mps2
-                    got[f"{prefix}_transition_time_s"] = aa.transition_time_s
-    except (AgilityError, ValueError, TypeError, FloatingPointError) as exc:
-        cols["point.error"] = [f"{type(exc).__name__}: {exc}"] * n
     for k in spec.point_metrics:
-        v = np.broadcast_to(np.asarray(got.get(k, np.nan), dtype=float), (n,)).astype(float)
-        cols[f"point.{k}"] = v
-        cols[f"point.{k}.valid"] = np.isfinite(v)
+        cols[f"point.{k}"] = np.full(n, np.nan)
+    spool = np.asarray(f["spool_time_scale"], float)
+    for (cl, nm, rr), rows in groups(f["cl_max_scale"], f["n_max_scale"],
+                                     f["roll_rate_scale"]):
+        kw_g = {k: v[rows] for k, v in kw.items()}
+        try:
+            ac_p = scaled_aircraft(ac, cl, nm, rr)
+            with np.errstate(all="ignore"):
+                got = pm.point_metrics(ac_p, alt[rows] * FT_M, mach[rows], **kw_g)
+                for prefix, transition in AXIAL_KEYS.items():
+                    if np.any(spool[rows] != 1.0) and f"{prefix}_mps2" in got:
+                        aa = pm.axial_agility_point(ac_p, alt[rows] * FT_M, mach[rows],
+                                                    spool_time_scale=spool[rows],
+                                                    transition=transition, **kw_g)
+                        got[f"{prefix}_mps2"] = aa.value_mps2
+                        got[f"{prefix}_transition_time_s"] = aa.transition_time_s
+        except (AgilityError, ValueError, TypeError, FloatingPointError) as exc:
+            for i in rows:
+                cols["point.error"][i] = f"{type(exc).__name__}: {exc}"
+            continue
+        for k in spec.point_metrics:
+            v = np.asarray(got.get(k, np.nan), dtype=float)
+            cols[f"point.{k}"][rows] = np.broadcast_to(v, (rows.size,))
+    for k in spec.point_metrics:
+        cols[f"point.{k}.valid"] = np.isfinite(cols[f"point.{k}"])
 
 
 @functools.lru_cache(maxsize=16)
