@@ -72,28 +72,32 @@ def main() -> int:
     args = ap.parse_args()
     work = Path(tempfile.mkdtemp(prefix="bench-sweep-"))
     try:
-        spec = combat_cycle_spec(args.designs, args.batch)
-        sample = combat_cycle_spec(args.batch, args.batch)
-        run_sweep(sample, work / "warm", progress=False)
-        rates = {}
-        for w in ((1, 2) if args.designs > 0 else ()):
-            # the anchor just before each cluster run: the load here changes by the minute
-            t0 = time.perf_counter()
-            run_sweep(sample, work / f"serial{w}", progress=False)
-            serial = args.batch / (time.perf_counter() - t0)
-            rate, wall = _on_cluster(spec, work / f"w{w}", w)
-            rates[w] = rate
-            print(f"LocalCluster {w} worker(s): {args.designs} combat-cycle designs, "
-                  f"{rate:7.1f} designs/s = x{rate / serial:4.2f} serial in one process "
-                  f"({serial:5.1f} designs/s, {args.batch} designs); {wall:6.1f} s with the "
-                  f"cluster's start; {_load()}")
-        if rates:
-            print(f"scaling 1 -> 2 workers: x{rates[2] / rates[1]:4.2f} (ideal x2.00)")
+        if args.designs > 0:
+            _designs(args, work)
         if not args.skip_study:
             _study(work)
     finally:
         shutil.rmtree(work, ignore_errors=True)
     return 0
+
+
+def _designs(args, work: Path) -> None:
+    spec = combat_cycle_spec(args.designs, args.batch)
+    sample = combat_cycle_spec(args.batch, args.batch)
+    run_sweep(sample, work / "warm", progress=False)
+    rates = {}
+    for w in (1, 2):
+        # the anchor just before each cluster run: the load here changes by the minute
+        t0 = time.perf_counter()
+        run_sweep(sample, work / f"serial{w}", progress=False)
+        serial = args.batch / (time.perf_counter() - t0)
+        rate, wall = _on_cluster(spec, work / f"w{w}", w)
+        rates[w] = rate
+        print(f"LocalCluster {w} worker(s): {args.designs} combat-cycle designs, "
+              f"{rate:7.1f} designs/s = x{rate / serial:4.2f} serial in one process "
+              f"({serial:5.1f} designs/s, {args.batch} designs); {wall:6.1f} s with the "
+              f"cluster's start; {_load()}")
+    print(f"scaling 1 -> 2 workers: x{rates[2] / rates[1]:4.2f} (ideal x2.00)")
 
 
 def _study(work: Path) -> None:
