@@ -423,3 +423,18 @@ def test_plain_good_runs_still_work(flight_csv):
     assert code == 0 and not red["inputs"][0]["issues"], red["inputs"][0]["issues"]
     assert np.isfinite([tp["mach"] for tp in red["inputs"][0]["test_points"]]).all()
     assert sys.executable
+@pytest.mark.slow
+@pytest.mark.graph
+@pytest.mark.parametrize("value", ["abc", "300", "-1"])
+def test_bad_ros_domain_id_is_one_line(value, tmp_path):
+    env = {**os.environ, "ROS_DOMAIN_ID": value}
+    code, out, err = sub("fly", "combat_cycle", "--bag", str(tmp_path / "b"), env=env,
+                         timeout=120)
+    one_line_error((code, out, err), "ROS_DOMAIN_ID", "0..232")
+    assert not (tmp_path / "b").exists() and not out
+
+
+
+def test_foreign_bag_reusing_agility_topics_is_rejected_by_replay(tmp_path):
+    bag = _string_bag(tmp_path / "f", ["/agility/state", "/agility/run_info"])
+    one_line_error(inproc("replay", str(bag)), "/agility/state")

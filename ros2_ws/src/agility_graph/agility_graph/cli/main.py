@@ -27,12 +27,35 @@ def build_parser() -> OneLineParser:
     return parser
 
 
+#: the largest ROS 2 domain id (rmw_dds_common: 232 on every DDS)
+MAX_DOMAIN_ID = 232
+
+
+def _starts_a_graph(args) -> bool:
+    return args.command in ("fly", "demo", "study", "replay") and not getattr(
+        args, "headless", False)
+
+
+def _check_domain_env(args) -> int:
+    """An inherited ROS_DOMAIN_ID the DDS layer would refuse is one line, before any node."""
+    import os
+
+    from agility_sim.errors import InputRangeError
+
+    text = os.environ.get("ROS_DOMAIN_ID", "").strip()
+    if text and not (text.isdigit() and int(text) <= MAX_DOMAIN_ID):
+        raise InputRangeError("ROS_DOMAIN_ID", text, f"an integer 0..{MAX_DOMAIN_ID}")
+    return 0
+
+
 def main(argv: list[str] | None = None) -> int:
     parser = build_parser()
     args = parser.parse_args(argv)
     if not getattr(args, "func", None):
         parser.print_help()
         return 0
+    if _starts_a_graph(args):
+        run_guarded(_check_domain_env, args)
     code = run_guarded(args.func, args)
     return flush_stdout() or code
 

@@ -238,6 +238,9 @@ def _history(states: list) -> dict[str, np.ndarray]:
 
 def read_run(bag: Bag) -> list[ManeuverRecord]:
     """The maneuvers of a run: state history (cut at the END/ABORT step), events, metrics."""
+    foreign = topics.foreign_types(bag.topics)
+    if foreign:
+        raise BagError(bag.path, f"not a run of this project: {'; '.join(foreign)}")
     states: dict[int, list] = {}
     for s in bag.decoded(topics.STATE.name):
         states.setdefault(int(s.maneuver_index), []).append(s)

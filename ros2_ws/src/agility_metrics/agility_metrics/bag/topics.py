@@ -33,3 +33,10 @@ GO = TopicName("/agility/go", "std_msgs/msg/UInt32", False)
 
 TOPIC_NAMES: dict[str, TopicName] = {t.name: t for t in (
     STATE, COMMAND, EVENT, METRIC, METRICS, RUN_INFO, CLOCK, POSE, PATH, READY, GO)}
+
+
+def foreign_types(recorded: dict[str, str]) -> list[str]:
+    """Topics of a bag (topic -> type) that reuse one of the graph's names with another
+    type, as 'topic (type, expected type)': such a bag is not one of this project's runs."""
+    return [f"{name} holds {ty}, not {TOPIC_NAMES[name].type}" for name, ty in
+            sorted(recorded.items()) if name in TOPIC_NAMES and ty != TOPIC_NAMES[name].type]
