@@ -112,6 +112,8 @@ def _study(work: Path) -> None:
     thesis = load_spec("thesis")
     t0 = time.perf_counter()
     client = local_client(2)
+    client.run(lambda: __import__("agility_metrics.sweep.tasks"))  # workers' imports
+    t_start = time.perf_counter() - t0
     try:
         res = run_sweep(thesis, work / "thesis", client=client, progress=False)
     finally:
@@ -126,6 +128,8 @@ def _study(work: Path) -> None:
     print(f"thesis spec (LocalCluster 2 workers, start included): {res.designs} designs, "
           f"{len(thesis.maneuvers)} maneuvers, {flights} flights in {t_sweep:6.1f} s "
           f"({flights / t_sweep:5.2f} flights/s)")
+    print(f"  of which the cluster's start and the workers' imports {t_start:5.1f} s; the "
+          f"sweep alone x{(t_sweep - t_start) / t_study:4.2f} the study's time")
     print(f"thesis spec / study wall time: x{t_sweep / t_study:4.2f} "
           f"(flights per second x{flights / t_sweep / (len(specs) / t_study):4.2f})")
 
