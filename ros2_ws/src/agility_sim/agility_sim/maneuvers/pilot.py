@@ -119,18 +119,26 @@ def _leaves(cond) -> list[tuple[float, ...]]:
     raise UnsupportedLawError(f"condition {cond!r}")
 
 
-def program(segments) -> tuple[np.ndarray, ...]:
-    """(laws (S, 3, 5): per segment the roll, normal and power law's code and parameters;
-    segment (S, 2): speed brake, capture; leaves (C, 5): the trigger conditions' codes and
-    parameters (a segment's trigger is all of its leaves); first leaf per segment (S+1))."""
-    laws = np.array([[_roll(s.roll), _normal(s.normal), _power(s.power)] for s in segments],
-                    dtype=float)
+def _per_aircraft(params: tuple, n: int) -> np.ndarray:
+    """A law's (code, parameters) as (5, n): a parameter may be one value per aircraft."""
+    return np.array([np.broadcast_to(np.asarray(v, dtype=float), (n,)) for v in params])
+
+
+def program(segments, n: int = 1) -> tuple[np.ndarray, ...]:
+    """(laws (S, 3, 5, n): per segment the roll, normal and power law's code and parameters
+    per aircraft; segment (S, 2): speed brake, capture; leaves (C, 5, n): the trigger
+    conditions' codes and parameters (a segment's trigger is all of its leaves); first leaf
+    per segment (S+1)). A law's parameter may be an array of one value per aircraft."""
+    laws = np.array([[_per_aircraft(f(law), n) for f, law in
+                      ((_roll, s.roll), (_normal, s.normal), (_power, s.power))]
+                     for s in segments], dtype=float)
     seg = np.array([[s.speedbrake, float(s.capture)] for s in segments], dtype=float)
     leaves, first = [], [0]
     for s in segments:
-        leaves += _leaves(s.until)
+        leaves += [_per_aircraft(leaf, n) for leaf in _leaves(s.until)]
         first.append(len(leaves))
-    return (laws, seg, np.array(leaves, dtype=float).reshape(-1, 5),
+    return (np.ascontiguousarray(laws), seg,
+            np.ascontiguousarray(np.array(leaves, dtype=float).reshape(-1, 5, n)),
             np.array(first, dtype=np.int64))
 
 
@@ -146,76 +154,76 @@ def _held(ok, timers, slot, i, dt, hold_s):
 def _leaf(code, p, o, start, seg0, prev, have_prev, command_bank, timers, slot, i, dt):
     """A trigger condition of aircraft ``i`` (column of the packed outputs ``o``)."""
     if code == AFTER:
-        return o[O_T, i] - seg0[O_T, i] >= p[1] - 1e-9
+        return o[O_T, i] - seg0[O_T, i] >= p[1, i] - 1e-9
     if code == HEADING_CHANGE:
-        ref = seg0[O_PSI, i] if p[2] != 0.0 else start[O_PSI, i]
-        return abs(o[O_PSI, i] - ref) >= p[1]
+        ref = seg0[O_PSI, i] if p[2, i] != 0.0 else start[O_PSI, i]
+        return abs(o[O_PSI, i] - ref) >= p[1, i]
     if code == BANK_CAPTURED:
-        ok = (abs(o[O_BANK, i] - command_bank[i]) <= p[1]) and (
+        ok = (abs(o[O_BANK, i] - command_bank[i]) <= p[1, i]) and (
             abs(o[O_P, i]) <= L.ROLL_RATE_STILL_RAD_S)
-        return _held(ok, timers, slot, i, dt, p[2])
+        return _held(ok, timers, slot, i, dt, p[2, i])
     if code == SPEED_REGAINED:
-        return o[O_V, i] >= start[O_V, i] - p[1]
+        return o[O_V, i] >= start[O_V, i] - p[1, i]
     if code == CAS_GAIN:
-        return o[O_CAS, i] >= start[O_CAS, i] + p[1]
+        return o[O_CAS, i] >= start[O_CAS, i] + p[1, i]
     if code == GAMMA_AT_LEAST:
-        return o[O_GAMMA, i] >= p[1]
+        return o[O_GAMMA, i] >= p[1, i]
     if code == UNLOADED:
-        return o[O_N, i] <= p[1] and abs(o[O_BANK, i]) <= p[2]
+        return o[O_N, i] <= p[1, i] and abs(o[O_BANK, i]) <= p[2, i]
     if code == INPUTS_SETTLED:
-        return abs(o[O_THR, i] - p[1]) < 1e-9 and abs(o[O_SB, i] - p[2]) < 1e-9
+        return abs(o[O_THR, i] - p[1, i]) < 1e-9 and abs(o[O_SB, i] - p[2, i]) < 1e-9
     if code == PITCH_CAPTURED:
-        target = start[O_THETA, i] + p[1]
+        target = start[O_THETA, i] + p[1, i]
         prev_theta = prev[O_THETA, i] if have_prev else o[O_THETA, i]
         rate = (o[O_THETA, i] - prev_theta) / dt
-        ok = abs(o[O_THETA, i] - target) <= p[2] and abs(rate) <= p[3]
-        return _held(ok, timers, slot, i, dt, p[4])
+        ok = abs(o[O_THETA, i] - target) <= p[2, i] and abs(rate) <= p[3, i]
+        return _held(ok, timers, slot, i, dt, p[4, i])
     return False
 
 
 @kernel
 def _roll_law(p, o, seg0, i):
-    code = p[0]
+    code = p[0, i]
     if code == BANK:
-        base = seg0[O_BANK, i] if p[2] != 0.0 else 0.0
-        return ROLL_BANK_ANGLE, base + p[1]
+        base = seg0[O_BANK, i] if p[2, i] != 0.0 else 0.0
+        return ROLL_BANK_ANGLE, base + p[1, i]
     if code == MIRROR_BANK:
         return ROLL_BANK_ANGLE, -seg0[O_BANK, i]
     if code == LEVEL_BANK:
         n = fmax(o[O_NN, i], 1e-6)
         gam = o[O_GAMMA, i]
-        c = (np.cos(gam) - o[O_V, i] * p[2] * gam / G0_MPS2) / n
+        c = (np.cos(gam) - o[O_V, i] * p[2, i] * gam / G0_MPS2) / n
         mu = np.arccos(clip(c, -1.0, 1.0))
-        if p[1] == 0.0:
+        if p[1, i] == 0.0:
             side = -1.0 if seg0[O_BANK, i] < 0 else 1.0
         else:
-            side = p[1]
+            side = p[1, i]
         return ROLL_BANK_ANGLE, side * mu
-    return ROLL_RATE, p[1]
+    return ROLL_RATE, p[1, i]
 
 
 @kernel
 def _normal_law(p, o, start, seg0, memory, slot, i):
-    code = p[0]
+    code = p[0, i]
     if code == LOAD_FACTOR:
-        return NORMAL_LOAD_FACTOR, fmin(p[1], o[O_NAVAIL, i])
+        return NORMAL_LOAD_FACTOR, fmin(p[1, i], o[O_NAVAIL, i])
     if code == G_ONSET:
-        going = (o[O_N, i] - p[2]) * np.sign(p[1]) < 0
+        going = (o[O_N, i] - p[2, i]) * np.sign(p[1, i]) < 0
         if going:
-            return NORMAL_G_ONSET, p[1]
-        return NORMAL_LOAD_FACTOR, p[2]
+            return NORMAL_G_ONSET, p[1, i]
+        return NORMAL_LOAD_FACTOR, p[2, i]
     if code == HOLD_LEVEL:
         c = np.cos(o[O_BANK, i])
         gam = o[O_GAMMA, i]
-        need = np.cos(gam) - o[O_V, i] * p[1] * gam / G0_MPS2
+        need = np.cos(gam) - o[O_V, i] * p[1, i] * gam / G0_MPS2
         thrust_part = o[O_NN, i] - o[O_N, i]
         n = need / fmax(c, 0.05) - thrust_part if c > 0.05 else o[O_NAVAIL, i]
         return NORMAL_LOAD_FACTOR, fmin(n, o[O_NAVAIL, i])
     # PITCH_TO
-    target = start[O_THETA, i] + p[1]
+    target = start[O_THETA, i] + p[1, i]
     theta0 = seg0[O_THETA, i]
     tau = fmax(o[O_T, i] - seg0[O_T, i], 0.0)
-    theta_c = target - (target - theta0) * np.exp(-p[2] * tau)
+    theta_c = target - (target - theta0) * np.exp(-p[2, i] * tau)
     a = o[O_ALPHA, i]
     if abs(a) > L._ALPHA_MIN_RAD:
         cla_qs = o[O_LIFT, i] / a
@@ -258,7 +266,7 @@ def pilot_one(prog, i, o, start, seg0, prev, have_prev, segment, done, timers, m
         elif o[O_T, i] > seg0[O_T, i]:  # a segment runs at least one step
             fired = True
             for leaf in range(first[j], first[j + 1]):  # every leaf: all timers advance
-                if not _leaf(leaves[leaf, 0], leaves[leaf], o, start, seg0, prev, have_prev,
+                if not _leaf(leaves[leaf, 0, i], leaves[leaf], o, start, seg0, prev, have_prev,
                              command_bank, timers, leaf, i, dt):
                     fired = False
             if fired:
@@ -285,7 +293,7 @@ def pilot_one(prog, i, o, start, seg0, prev, have_prev, segment, done, timers, m
     normal_mode, normal_value = _normal_law(laws[j, 1], o, start, seg0, memory, j, i)
     cmd[0, i], cmd[1, i] = roll_mode, roll_value
     cmd[2, i], cmd[3, i] = normal_mode, normal_value
-    cmd[4, i], cmd[5, i] = POWER_LEVEL, laws[j, 2][1]
+    cmd[4, i], cmd[5, i] = POWER_LEVEL, laws[j, 2][1, i]
     cmd[6, i] = seg[j, 0]
     command_bank[i] = roll_value if roll_mode == ROLL_BANK_ANGLE else o[O_BANK, i]
     return n_events

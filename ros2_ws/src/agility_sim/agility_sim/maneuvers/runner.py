@@ -60,7 +60,7 @@ class ManeuverRunner:
     def __init__(self, maneuver: Maneuver, dt_s: float) -> None:
         self.maneuver = maneuver
         self.dt_s = dt_s
-        self.program = pilot.program(maneuver.segments)
+        self.program: tuple[np.ndarray, ...] = ()  #: the compiled pilot's (start())
         self.shape: tuple[int, ...] = ()
         self.cmd: Commands | None = None
         self.row = 0
@@ -81,6 +81,7 @@ class ManeuverRunner:
         self.shape = np.shape(out.time_s)
         o = pack_outputs(out)
         n = o.shape[1]
+        self.program = pilot.program(self.maneuver.segments, n)
         leaves, segments = self.program[2].shape[0], self.program[1].shape[0]
         self._state = dict(
             start=o.copy(), seg0=o.copy(), prev=o.copy(),
