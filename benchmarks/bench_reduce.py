@@ -72,8 +72,8 @@ def main(argv: list[str] | None = None) -> int:
 
     from agility_metrics.bag.topics import STATE
     from agility_metrics.reduction import ReduceOptions, reduce_inputs
-    from agility_metrics.reduction.bag_reader import read_bag
-    from agility_metrics.reduction.cdr import decode_columns
+    from agility_metrics.bag.columns import decode_columns
+    from agility_metrics.bag.storage import read_bag
     from agility_metrics.reduction.report import write_report
     from agility_sim.channels import CHANNELS
 

@@ -10,8 +10,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 from agility_metrics.reduction import reduce_input, synth
-from agility_metrics.reduction.bag_reader import read_bag
-from agility_metrics.reduction.cdr import decode_columns
+from agility_metrics.bag.storage import read_bag
+from agility_metrics.bag.columns import decode_columns
 from agility_metrics.reduction.channel_map import parse_channel_map
 from agility_metrics.reduction.errors import ChannelMapError
 from agility_metrics.reduction.reduce import ReduceOptions

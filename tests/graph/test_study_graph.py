@@ -9,7 +9,7 @@ import json
 import subprocess
 
 import pytest
-from agility_metrics.study.bagio import read_study_info
+from agility_metrics.study.records import read_study_info
 from agility_metrics.study.driver import worker_domains
 from agility_metrics.study.headless import fly_one
 from agility_metrics.study.matrix import reduced_matrix

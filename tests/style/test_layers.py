@@ -171,7 +171,7 @@ def test_ros_free_layers_load_no_ros_at_run_time():
         "import importlib, sys",
         "from pathlib import Path",
         f"for m in {names!r}: importlib.import_module(m)",
-        "from agility_metrics.bag.reader import open_bag, read_run",
+        "from agility_metrics.bag import open_bag, read_run",
         f"read_run(open_bag(Path({str(ROOT / 'bags/reference/loaded_roll')!r})))",
         "bad = sorted(m for m in sys.modules if m.split('.')[0] in ('rclpy', 'agility_msgs'))",
         "sys.exit('loaded: ' + ', '.join(bad) if bad else 0)",

@@ -514,7 +514,7 @@ def replay(bag: Path | str, rate: float = 0.0, recover: bool = False,
            families: Sequence[str] = METRIC_FAMILIES, n_maneuvers: int | None = None,
            quiet: bool = True, log_dir: Path | None = None, on_metrics=None) -> GraphResult:
     """Replay a bag with the player and recompute its metrics with the metric nodes."""
-    from agility_metrics.bag.reader import open_bag, read_run
+    from agility_metrics.bag import open_bag, read_run
 
     bag = Path(bag).resolve()
     b = open_bag(bag, recover=recover)

@@ -13,10 +13,10 @@ import shutil
 import time
 from pathlib import Path
 
-from agility_metrics.study import bagio
+from agility_metrics.bag.runs import read_events, read_history
 from agility_metrics.study.headless import Flown
 from agility_metrics.study.matrix import RunSpec
-from agility_metrics.study.records import RunRecord, record_of
+from agility_metrics.study.records import BAG_SUBDIR, RunRecord, annotate, record_of
 from agility_sim.aircraft import load_aircraft
 from agility_sim.card import CardEntry
 
@@ -31,7 +31,7 @@ def fly_spec(spec: RunSpec, aircraft_name: str, bags: Path, dt_s: float = 0.01,
     """Fly ``spec`` through the graph; the run's record (status failed if the graph was not
     healthy or the maneuver produced no data)."""
     run_dir = Path(bags) / spec.run_id
-    bag = run_dir / bagio.BAG_SUBDIR
+    bag = run_dir / BAG_SUBDIR
     if bag.exists():
         shutil.rmtree(bag)  # an unfinished earlier attempt
     log = run_dir / "graph.log"
@@ -48,21 +48,21 @@ def fly_spec(spec: RunSpec, aircraft_name: str, bags: Path, dt_s: float = 0.01,
         problems.append("interrupted")
     if problems or not bag.exists():
         return RunRecord(spec, "failed", "; ".join(problems) or "no bag recorded", aircraft_name,
-                         dt_s, "graph", wall, bag=bagio.BAG_SUBDIR if bag.exists() else "")
+                         dt_s, "graph", wall, bag=BAG_SUBDIR if bag.exists() else "")
     try:
-        history = bagio.read_history(bag)
-        events = bagio.read_events(bag)
+        history = read_history(bag)
+        events = read_events(bag)
     except ValueError as exc:
         return RunRecord(spec, "failed", str(exc), aircraft_name, dt_s, "graph", wall,
-                         bag=bagio.BAG_SUBDIR)
+                         bag=BAG_SUBDIR)
     ends = [e for e in events if e["event"] in ("END", "ABORT")]
     completed = bool(ends and ends[-1]["event"] == "END")
     reason = ends[-1]["reason"] if ends else "no END event in the bag"
     flown = Flown(spec, history, events, completed, reason, wall)
     ac = load_aircraft(aircraft_name)
     rec = record_of(flown, aircraft_name, "graph", dt_s, aircraft=ac,
-                    bag=bagio.BAG_SUBDIR)
+                    bag=BAG_SUBDIR)
     if len(history["time_s"]) < 2:
         rec.status, rec.reason = "failed", "no state recorded"
-    bagio.annotate(bag, rec)
+    annotate(bag, rec)
     return rec

@@ -13,7 +13,7 @@ from pathlib import Path
 
 import numpy as np
 from agility_metrics.bag.errors import BagError
-from agility_metrics.bag.reader import open_bag, read_run
+from agility_metrics.bag import open_bag, read_run
 from agility_metrics.display import display, label
 from agility_sim.card import aircraft_from_info, card_from_info, entry_of
 from agility_sim.events import EventKind, is_closing

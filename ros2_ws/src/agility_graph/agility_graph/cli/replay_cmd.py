@@ -25,7 +25,7 @@ def register(sub) -> None:
 
 
 def run(args) -> int:
-    from agility_metrics.bag.reader import open_bag, read_run
+    from agility_metrics.bag import open_bag, read_run
 
     from agility_graph.cli.graph_runs import print_metrics_line, run_graph, run_summaries
     from agility_graph.launcher import replay

@@ -17,7 +17,7 @@ from __future__ import annotations
 
 import time
 
-from agility_metrics.bag.reader import open_bag
+from agility_metrics.bag import open_bag
 from rclpy.duration import Duration
 
 from agility_graph.graph_node import GraphNode, run_node
@@ -46,7 +46,7 @@ class Player(GraphNode):
         bag = open_bag(path, recover=recover)
         self.pubs = {}
         for name, typ in sorted(bag.topics.items()):
-            if name in skip or (name in TOPICS and not TOPICS[name].recorded):
+            if name in skip or name == "/rosout" or (name in TOPICS and not TOPICS[name].recorded):
                 continue
             try:
                 message_class(typ)

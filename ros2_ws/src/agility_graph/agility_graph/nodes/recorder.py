@@ -1,15 +1,19 @@
 """``recorder``: records the graph's topics into a rosbag2 directory (MCAP storage, CDR).
 
-Messages are written as they arrive, still serialized (raw subscriptions), with their
-receive time as the bag timestamp, as ``ros2 bag record`` does. The definitions of every
-type are embedded. The run description (aircraft file content, maneuvers and parameters,
-software version) is recorded as the latched ``/agility/run_info`` topic and copied into
-metadata.yaml's custom_data. Chunks are small and flushed when they close (see
-:mod:`agility_metrics.bag.writer`), so a SIGKILL loses at most the open chunk. On SIGINT or
-SIGTERM the recorder first takes every message still waiting, then closes the bag.
+Messages are written as they arrive, still serialized (raw subscriptions). Their log and
+publish time in the bag is their sim time, as ``ros2 bag record --use-sim-time`` gives: the
+header stamp of the graph's stamped messages (state, command, event, metrics, pose, path,
+/clock), and for the others (the run description, /rosout) the latest sim time recorded so
+far. So a bag's timeline is the flight's (0.01 s per step), whatever the machine's load.
+The definitions of every type and the publishers' QoS are embedded. The run description
+(aircraft file content, maneuvers and parameters, software version) is recorded as the
+latched ``/agility/run_info`` topic and copied into metadata.yaml's custom_data. The nodes'
+log messages (``/rosout``) are recorded too. Chunks are small and flushed when they close
+(see :mod:`agility_metrics.bag.writer`), so a SIGKILL loses at most the open chunk. On
+SIGINT or SIGTERM the recorder first takes every message still waiting, then closes the bag.
 
-Parameters: bag (directory to create), topics (default: every recorded graph topic),
-chunk_size_bytes, chunk_period_s, and the handshake parameters.
+Parameters: bag (directory to create), topics (default: every recorded graph topic and
+/rosout), chunk_size_bytes, chunk_period_s, and the handshake parameters.
 """
 
 from __future__ import annotations
@@ -19,15 +23,24 @@ import json
 import time
 
 from agility_metrics import __version__
+from agility_metrics.bag.metadata import qos_entry
+from agility_metrics.bag.typestore import leading_stamp, stamp_ns, typestore
 from agility_metrics.bag.writer import CHUNK_PERIOD_S, CHUNK_SIZE, BagWriter
 from rclpy.serialization import deserialize_message
 from std_msgs.msg import String
 
 from agility_graph.drain import take_pending
 from agility_graph.graph_node import GraphNode, run_node
-from agility_graph.qos import RECORDED, RUN_INFO, Topic, message_class, topic_qos
+from agility_graph.qos import RECORDED, RUN_INFO, Topic, message_class, reliable, topic_qos
 
-DEFAULT_TOPICS = [f"{t.name}={t.type}" for t in RECORDED]
+ROSOUT = Topic("/rosout", "rcl_interfaces/msg/Log", reliable(1000))
+DEFAULT_TOPICS = [f"{t.name}={t.type}" for t in (*RECORDED, ROSOUT)]
+
+
+def offered_qos(qos) -> list[dict]:
+    """An rclpy QoSProfile as rosbag2's offered_qos_profiles entry."""
+    return [qos_entry(qos.history.name.lower(), qos.depth, qos.reliability.name.lower(),
+                      qos.durability.name.lower(), qos.liveliness.name.lower())]
 
 
 def utc_stamp() -> str:
@@ -47,27 +60,36 @@ class Recorder(GraphNode):
         self.started_utc = datetime.datetime.now(datetime.UTC).isoformat()
         self.run_info = ""
         self.received = 0
+        self.sim_now_ns = 0  #: the latest sim time recorded [ns]
         for entry in topics:
             name, _, typ = entry.partition("=")
-            self.add(Topic(name, typ, topic_qos(name)))
+            self.add(Topic(name, typ, ROSOUT.qos if name == ROSOUT.name else topic_qos(name)))
         self.create_timer(0.25, self.writer.close_stale_chunk, clock=self.steady)
         self.enable_sim_time()
         self.get_logger().info(f"recording {len(topics)} topics to {bag}")
 
     def add(self, topic: Topic) -> None:
         message_class(topic.type)  # fail early on a type that is not installed
-        self.writer.add_topic(topic.name, topic.type)
+        self.writer.add_topic(topic.name, topic.type, offered_qos(topic.qos))
+        # the graph's stamped types carry their sim time; /rosout's stamps are wall clock
+        stamped = topic.name != ROSOUT.name and leading_stamp(typestore().fielddefs,
+                                                              topic.type)
         holder: list = []
 
         def callback(raw: bytes, info) -> None:
-            for data, inf in [(raw, info), *take_pending(holder[0], with_info=True)]:
-                self.write(topic.name, data, inf)
+            for data, _ in [(raw, info), *take_pending(holder[0], with_info=True)]:
+                self.write(topic.name, data, stamped)
 
         holder.append(self.sub(topic, callback, raw=True))
 
-    def write(self, name: str, raw: bytes, info) -> None:
-        stamp = info.get("received_timestamp") if isinstance(info, dict) else None
-        self.writer.write(name, int(stamp or time.time_ns()), raw)
+    def write(self, name: str, raw: bytes, stamped: bool) -> None:
+        if stamped and len(raw) >= 12:
+            t = stamp_ns(raw)
+            if t > self.sim_now_ns:
+                self.sim_now_ns = t
+        else:
+            t = self.sim_now_ns
+        self.writer.write(name, t, raw)
         self.received += 1
         if name == RUN_INFO.name:
             self.run_info = deserialize_message(raw, String).data

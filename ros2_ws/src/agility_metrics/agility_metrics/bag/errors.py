@@ -23,3 +23,7 @@ class TruncatedBagError(BagError):
 
 class UnknownTypeError(BagError):
     """The bag holds a message type whose definition is neither embedded nor known."""
+
+
+class DamagedBagError(BagError):
+    """Part of the bag fails its checks (a CRC): read the rest with ``recover=True``."""

@@ -4,7 +4,8 @@ ROS-free (no rclpy). The pipeline, module by module:
 
 - :mod:`channel_map`, :mod:`units` (and the channel schema, :mod:`agility_sim.channels`) -
   where the inputs are and their units;
-- :mod:`bag_reader` (+ :mod:`mcap_scan`, :mod:`cdr`) and :mod:`csv_reader` - tolerant readers;
+- :mod:`csv_reader` and the bag stack's salvage reader (:mod:`agility_metrics.bag.storage`) -
+  tolerant readers;
 - :mod:`extract`, :mod:`timeseries` - SI samples, cleaned and on one grid, with gaps;
 - :mod:`derive` - the documented smoother and the derivation of missing channels;
 - :mod:`detect` - test points found from the data alone;

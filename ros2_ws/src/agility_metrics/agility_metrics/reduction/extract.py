@@ -17,8 +17,7 @@ from agility_sim.channels import TIME
 from agility_sim.events import event_name
 from agility_sim.input_files import InputFileError, check_regular_file
 
-from agility_metrics.bag import topics
-from agility_metrics.reduction import bag_reader
+from agility_metrics.bag import storage, topics
 from agility_metrics.reduction.channel_map import (
     EVENT_TYPE,
     METRIC_ARRAY_TYPE,
@@ -60,7 +59,7 @@ def extract(path: str | Path, cmap: ChannelMap | None = None) -> Extracted:
             check_regular_file(p, "input")
         except InputFileError as exc:
             raise UnreadableError(str(exc)) from None
-    if bag_reader.is_bag_path(p):
+    if storage.is_bag_path(p):
         return _from_bag(p, cmap)
     table = read_csv(p)
     if cmap is None:
@@ -104,7 +103,7 @@ def _with_unit(src, u):
     return replace(src, unit=u)
 
 
-def _auto_map(bag: bag_reader.BagContent) -> ChannelMap:
+def _auto_map(bag: storage.BagContent) -> ChannelMap:
     types = {name: t.msgtype for name, t in bag.topics.items()}
     state = [n for n, ty in types.items() if ty == STATE_TYPE]
     if not state:
@@ -120,7 +119,7 @@ def _auto_map(bag: bag_reader.BagContent) -> ChannelMap:
 
 def _from_bag(p: Path, cmap: ChannelMap | None) -> Extracted:
     wanted = None if cmap is None else cmap.topics
-    bag = bag_reader.read_bag(p, wanted)
+    bag = storage.read_bag(p, wanted)
     if not bag.topics:
         why = "; ".join(bag.issues[:3]) or "no messages"
         raise UnreadableError(f"{p}: nothing readable in the bag ({why})")

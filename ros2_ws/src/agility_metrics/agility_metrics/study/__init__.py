@@ -4,7 +4,8 @@ slope fits, the eq. 14 correlation, Tables 2-33, Figs. 50-89 and the comparison 
 Modules: thesis_tables (the parser of the transcribed tables, thesis_tables.txt, with
 their reconstructed and duplicated cells), figure_list (the thesis's list of figures),
 settings (what is flown per table), matrix (run specifications), headless / driver (flying
-and recording), records / bagio (runs on disk), measure / pointrows (each run's metrics),
+and recording), records (runs on disk, their bags through agility_metrics.bag), measure /
+pointrows (each run's metrics),
 reduce / results (reading runs back, in the thesis's units), fit / layout / correlate
 (slopes and eq. 14), compare / causes (slopes by sign and magnitude; why a slope is far
 off), tables / charts / summary / report / report_md / differences (outputs). No module

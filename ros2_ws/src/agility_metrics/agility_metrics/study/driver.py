@@ -99,10 +99,10 @@ def headless_worker(specs: Sequence[RunSpec], aircraft_name: str, bags: str, dt_
                 rec = _failed(s, aircraft_name, "headless", f"{type(exc).__name__}: {exc}")
                 traceback.print_exc(file=sys.stderr)
             if write_bags and rec.status != "failed":
-                from agility_metrics.study import bagio
+                from agility_metrics.study.records import write_bag
 
                 try:
-                    rec.bag = bagio.write_bag_if_available(bags, rec, ac)
+                    rec.bag = write_bag(bags, rec, ac)
                 except Exception as exc:  # noqa: BLE001 - the flight stands; say why no bag
                     rec.reason += f" (bag not written: {type(exc).__name__}: {exc})"
         write_record(bags, rec)

@@ -1,10 +1,11 @@
 """One study run on disk: its specification, time history, events and outcome.
 
-Each run is a directory ``<bags>/<run_id>/``. When the project's bag module
-(``agility_metrics.bag``) can write it, the run is a rosbag2 bag whose metadata names the
-run and its variation; otherwise (or in addition) ``study_run.json`` and ``history.npz``
-hold the same content. ``study_run.json`` is written last, so a directory without it is
-an unfinished run and a rerun flies it again.
+Each run is a directory ``<bags>/<run_id>/``. The run is a rosbag2 bag (``bag/``, written
+and read by the bag stack, :mod:`agility_metrics.bag`, in the graph's recorded format)
+whose metadata.yaml custom_data names the run and its variation (``agility.study``);
+``study_run.json`` and ``history.npz`` hold the same content. ``study_run.json`` is written
+last, so a directory without it is an unfinished run and a rerun flies it again. Graph runs
+get the same ``agility.study`` entry once the recorder has closed their bag.
 """
 
 from __future__ import annotations
@@ -25,6 +26,8 @@ from agility_metrics.trajectory import trajectory_outputs
 RECORD_FILE = "study_run.json"
 HISTORY_FILE = "history.npz"
 FORMAT_VERSION = 1
+BAG_SUBDIR = "bag"
+STUDY_KEY = "agility.study"
 
 
 @dataclass
@@ -126,9 +129,62 @@ def _read_meta(f: Path) -> dict:
 
 def _history_from_bag(path: Path) -> dict[str, np.ndarray]:
     """The AircraftState time history of a recorded bag (SI channel names)."""
-    from agility_metrics.study import bagio
+    from agility_metrics.bag.runs import read_history
 
-    return bagio.read_history(path)
+    return read_history(path)
+
+
+# ---- the run's bag -----------------------------------------------------------------------
+def study_info(rec: RunRecord) -> dict:
+    """The study description stored in the bag's custom_data: names the run and variation."""
+    return {"run_id": rec.spec.run_id, "spec": rec.spec.to_json(),
+            "variations": [{"mode": v.mode, "level_pct": v.level_pct}
+                           for v in rec.spec.variations],
+            "mode": rec.mode, "status": rec.status, "reason": rec.reason}
+
+
+def graph_run_info(rec: RunRecord, aircraft) -> dict:
+    """The run description in the graph's own format (agility_sim.card.run_info)."""
+    from agility_sim.card import CardEntry, run_info
+
+    entry = CardEntry(rec.spec.maneuver, rec.spec.mach, rec.spec.altitude_ft,
+                      dict(rec.spec.params))
+    return run_info(aircraft, [entry], rec.dt_s, rec.mode)
+
+
+def annotate(bag: Path, rec: RunRecord) -> None:
+    """Add the study description to a closed bag's metadata.yaml custom_data (atomic)."""
+    from agility_metrics.bag.metadata import update_custom_data
+
+    update_custom_data(Path(bag), STUDY_KEY, json.dumps(study_info(rec), sort_keys=True))
+
+
+def read_study_info(bag: Path) -> dict:
+    from agility_metrics.bag import open_bag
+
+    text = open_bag(bag).custom_data.get(STUDY_KEY, "")
+    return json.loads(text) if text else {}
+
+
+def write_bag(root: str | Path, rec: RunRecord, aircraft=None) -> str:
+    """Write the headless run's bag under ``root/<run_id>/bag``; its path relative to the
+    run directory ('' if the record has no history)."""
+    import shutil
+
+    from agility_metrics.bag.runs import write_run
+
+    if not rec.history:
+        return ""
+    d = Path(root) / rec.spec.run_id / BAG_SUBDIR
+    if d.exists():
+        shutil.rmtree(d)  # an unfinished earlier attempt
+    if aircraft is None:
+        from agility_sim.aircraft import load_aircraft
+
+        aircraft = load_aircraft(rec.aircraft)
+    write_run(d, rec.history, rec.events, rec.spec.maneuver, graph_run_info(rec, aircraft),
+              rec.dt_s, {STUDY_KEY: json.dumps(study_info(rec), sort_keys=True)})
+    return BAG_SUBDIR
 
 
 def is_finished(root: str | Path, spec: RunSpec) -> bool:

@@ -1,12 +1,16 @@
-"""A tolerant, linear MCAP scanner: reads every record it can and reports the rest.
+"""The salvage scanner: a tolerant, linear MCAP reader that keeps every record it can and
+reports the rest, with byte offsets.
 
 Unlike an indexed reader it needs no summary or footer, so a file whose writer was killed
-(no footer, a half-written chunk) still yields every complete chunk and message before
-the damage. Damage ends the scan at that point with an issue naming the byte offset;
-undecodable chunks are skipped (their length is known) and the scan goes on.
+(no footer, a half-written chunk) still yields every complete chunk and message before the
+cut, and says where the cut is (:attr:`McapContent.cut_at`). A chunk whose CRC or size does
+not match is skipped (its length is known) and named with its byte range; a damaged record
+outside chunks (a bad length) makes the scan look for the next record that checks out
+(a chunk whose CRC matches, or a schema/channel record) and go on from there. The data
+section CRC (DataEnd) and the summary CRC (footer) are verified when they are written.
 
-Only the data section is read: Header, Schema, Channel, Message, Chunk and Metadata
-records; indexes, attachments and the summary section are skipped.
+Only the data section is decoded: Header, Schema, Channel, Message, Chunk and Metadata
+records; indexes and attachments are skipped.
 """
 
 from __future__ import annotations
@@ -62,11 +66,15 @@ class McapContent:
     profile: str = ""
     schemas: dict[int, McapSchema] = field(default_factory=dict)
     channels: dict[int, McapChannel] = field(default_factory=dict)
-    #: channel id -> list of (log time [ns], message bytes)
-    messages: dict[int, list[tuple[int, bytes]]] = field(default_factory=dict)
+    #: channel id -> list of (file order, log time [ns], message bytes)
+    messages: dict[int, list[tuple[int, int, bytes]]] = field(default_factory=dict)
     metadata: dict[str, dict[str, str]] = field(default_factory=dict)
     issues: list[str] = field(default_factory=list)
     complete: bool = False  #: a footer (or DataEnd) was reached
+    cut_at: int | None = None  #: byte offset where the readable data ends early (a cut)
+    damaged: list[tuple[int, int]] = field(default_factory=list)  #: skipped byte ranges
+    size: int = 0  #: bytes in the file
+    seen: int = 0  #: message records met (kept or not)
 
 
 class _Buf:
@@ -142,7 +150,9 @@ class _Scanner:
     def __init__(self, content: McapContent, topics: set[str] | None) -> None:
         self.c = content
         self.topics = topics
-        self.wanted: dict[int, list[tuple[int, bytes]]] = {}
+        self.wanted: dict[int, list[tuple[int, int, bytes]]] = {}
+        self.order = 0
+        self.base = 0  #: file offset of the chunk being parsed (for issues)
 
     def channel(self, b: _Buf) -> None:
         cid = b.u16()
@@ -175,13 +185,15 @@ class _Scanner:
                 cid, _seq, log_time, _pub = head(data, body)
                 sink = self.wanted.get(cid)
                 if sink is not None:
-                    sink.append((log_time, bytes(data[body + 22:stop])))
+                    sink.append((self.order, log_time, bytes(data[body + 22:stop])))
                 elif cid not in c.channels:
-                    c.messages.setdefault(cid, []).append((log_time, bytes(data[body + 22:stop])))
+                    c.messages.setdefault(cid, []).append(
+                        (self.order, log_time, bytes(data[body + 22:stop])))
+                self.order += 1
             elif op == _OP_CHUNK:
                 if not top:
                     raise ScanError("nested chunk", pos)
-                self.chunk(_Buf(data, body, stop))
+                self.chunk(_Buf(data, body, stop), pos, stop)
             elif op == _OP_SCHEMA:
                 b = _Buf(data, body, stop)
                 sid = b.u16()
@@ -194,7 +206,14 @@ class _Scanner:
                 b = _Buf(data, body, stop)
                 name = b.string()
                 c.metadata[name] = b.string_map()
-            elif op in (_OP_DATA_END, _OP_FOOTER) and top:
+            elif op == _OP_DATA_END and top:
+                crc = _U32.unpack_from(data, body)[0] if length >= 4 else 0
+                if crc and zlib.crc32(data[:pos]) != crc:
+                    c.issues.append("data section CRC mismatch: a record outside the chunks "
+                                    "is damaged")
+                c.complete = True
+                return stop
+            elif op == _OP_FOOTER and top:
                 c.complete = True
                 return stop
             elif op == _OP_HEADER and top:
@@ -202,8 +221,7 @@ class _Scanner:
             pos = stop
         return pos
 
-    def chunk(self, b: _Buf) -> None:
-        start = b.pos
+    def chunk(self, b: _Buf, start: int, stop: int) -> None:
         b.u64()  # message start time
         b.u64()  # message end time
         size = b.u64()
@@ -214,10 +232,15 @@ class _Scanner:
         try:
             data = _decompress(kind, raw, size)
         except Exception as exc:  # noqa: BLE001 - any codec failure skips the chunk
-            self.c.issues.append(f"chunk at byte {start}: cannot decompress ({exc}); skipped")
+            self.c.issues.append(f"chunk at bytes {start}..{stop}: cannot decompress ({exc}); "
+                                 "skipped")
+            self.c.damaged.append((start, stop))
             return
         if len(data) != size or (crc and zlib.crc32(data) != crc):
-            self.c.issues.append(f"chunk at byte {start}: size or CRC mismatch; skipped")
+            what = "size" if len(data) != size else "CRC"
+            self.c.issues.append(f"chunk at bytes {start}..{stop}: {what} mismatch (damaged); "
+                                 "skipped")
+            self.c.damaged.append((start, stop))
             return
         try:
             self.records(memoryview(data), 0, len(data), top=False)
@@ -225,6 +248,66 @@ class _Scanner:
             # keep what parsed before the damage inside the chunk
             self.c.issues.append(f"chunk at byte {start}: {exc} (inner offset {exc.offset}); "
                                  "rest of chunk skipped")
+
+
+def _resync(data, pos: int, end: int) -> int | None:
+    """The offset of the next top-level record after ``pos`` that checks out: a chunk whose
+    CRC matches, or a schema or channel record of plausible size; None if there is none."""
+    view = memoryview(data)
+    p = pos + 1
+    while True:
+        cands = [x for x in (data.find(b"\x06", p, end), data.find(b"\x03", p, end),
+                             data.find(b"\x04", p, end)) if x >= 0]
+        if not cands:
+            return None
+        p = min(cands)
+        if p + 9 <= end:
+            (length,) = _U64.unpack_from(view, p + 1)
+            stop = p + 9 + length
+            if stop <= end and _plausible(view, data[p], p + 9, stop):
+                return p
+        p += 1
+
+
+def _plausible(view, op: int, body: int, stop: int) -> bool:
+    try:
+        b = _Buf(view, body, stop)
+        if op == _OP_CHUNK:
+            b.u64()
+            b.u64()
+            size = b.u64()
+            crc = b.u32()
+            kind = b.string()
+            n = b.u64()
+            return bool(crc) and kind == "" and n == size == stop - b.pos and \
+                zlib.crc32(view[b.pos:stop]) == crc
+        if op == _OP_SCHEMA:
+            b.u16()
+            name = b.string()
+            enc = b.string()
+            b.raw(b.u32())
+            return b.pos == stop and "/" in name and enc.startswith("ros2")
+        b.u16()
+        b.u16()
+        topic = b.string()
+        enc = b.string()
+        b.string_map()
+        return b.pos == stop and topic.startswith("/") and enc in ("cdr", "json")
+    except ScanError:
+        return False
+
+
+def _check_summary(data, content: McapContent) -> None:
+    """Verify the footer's summary CRC (when written)."""
+    n = len(data)
+    if n < 8 + 29 + 8 or data[-8:] != MAGIC or data[n - 37] != _OP_FOOTER:
+        return
+    f = n - 37
+    summary_start = _U64.unpack_from(data, f + 9)[0]
+    crc = _U32.unpack_from(data, f + 25)[0]
+    if crc and 0 < summary_start <= f and zlib.crc32(data[summary_start:f + 25]) != crc:
+        content.issues.append(f"summary CRC mismatch: the index at bytes {summary_start}..{n} "
+                              "is damaged (the data section was read without it)")
 
 
 def scan_mcap(path: str | Path, topics: set[str] | None = None,
@@ -240,19 +323,35 @@ def scan_mcap(path: str | Path, topics: set[str] | None = None,
             data = f.read()
     if data[:8] != MAGIC:
         raise ValueError("not an MCAP file (bad magic)")
-    content = McapContent(path)
+    content = McapContent(path, size=len(data))
     scanner = _Scanner(content, topics)
     view = memoryview(data)
     end = len(data)
     if end >= 16 and data[-8:] == MAGIC:
         end -= 8  # closing magic
-    try:
-        scanner.records(view, 8, end, top=True)
-    except ScanError as exc:
-        content.issues.append(f"truncated or damaged at byte {exc.offset} of {len(data)}: {exc}; "
-                              "read everything before it")
+    pos = 8
+    while True:
+        try:
+            scanner.records(view, pos, end, top=True)
+            break
+        except ScanError as exc:
+            nxt = _resync(data, exc.offset, end)
+            if nxt is None:
+                content.cut_at = exc.offset
+                content.issues.append(f"truncated: cut at byte {exc.offset} of {len(data)}: {exc}; "
+                                      "read everything before it")
+                break
+            content.damaged.append((exc.offset, nxt))
+            content.issues.append(f"damaged at bytes {exc.offset}..{nxt}: {exc}; skipped to "
+                                  "the next record that checks out")
+            pos = nxt
+    content.seen = scanner.order
     if not content.complete:
+        if content.cut_at is None:
+            content.cut_at = len(data)
         content.issues.append("no footer: the writer did not close the file (killed?)")
+    else:
+        _check_summary(data, content)
     # messages of channels never declared cannot be decoded
     orphans = [cid for cid in content.messages if cid not in content.channels]
     for cid in orphans:

@@ -1,18 +1,21 @@
-"""Read rosbag2 bags (MCAP or SQLite 3 storage), whole or damaged, into raw topic data.
+"""The one bag reader underneath everything: rosbag2 bags (MCAP or SQLite 3 storage), whole
+or damaged, into raw topic data. ``reduce`` uses it directly, ``replay``, the player and
+the study through :func:`agility_metrics.bag.reader.open_bag`, so they accept the same bags.
 
 Inputs: a rosbag2 directory (``metadata.yaml`` plus storage files; the metadata may be
 missing when the writer was killed), or a single ``.mcap`` or ``.db3`` file. MCAP files
-are scanned linearly (see :mod:`mcap_scan`), so truncated files yield everything before
-the damage. Message types are registered from the definitions embedded in the bag
-(``ros2msg`` or ``ros2idl``), with the ROS 2 Jazzy standard types as a fallback for bags
-that embed none. A topic whose type cannot be resolved is reported, not fatal.
+are scanned linearly (see :mod:`agility_metrics.bag.scan`), so truncated files yield
+everything before the cut and damaged chunks are named and skipped. Message types are
+registered from the definitions embedded in the bag (``ros2msg`` or ``ros2idl``), with the
+ROS 2 Jazzy standard types as a fallback for bags that embed none. A topic whose type cannot
+be resolved is reported, not fatal.
 
-Decoding to numbers is columnar (:mod:`cdr`); JSON-encoded MCAP channels are read too.
+Decoding to numbers is columnar (:mod:`agility_metrics.bag.columns`); JSON-encoded MCAP
+channels are read too.
 """
 
 from __future__ import annotations
 
-import functools
 import json
 import sqlite3
 from dataclasses import dataclass, field
@@ -21,9 +24,10 @@ from pathlib import Path
 import numpy as np
 from agility_sim.input_files import InputFileError, check_regular_file
 
-from agility_metrics.reduction.cdr import Columns, decode_columns, field_kinds, resolve
-from agility_metrics.reduction.mcap_scan import MAGIC as MCAP_MAGIC
-from agility_metrics.reduction.mcap_scan import scan_mcap
+from agility_metrics.bag.columns import Columns, decode_columns, field_kinds, resolve
+from agility_metrics.bag.scan import MAGIC as MCAP_MAGIC
+from agility_metrics.bag.scan import scan_mcap
+from agility_metrics.bag.typestore import missing_type, parse_definition, standard_store
 
 SQLITE_MAGIC = b"SQLite format 3\x00"
 
@@ -37,6 +41,7 @@ class TopicData:
     encoding: str  #: "cdr" or "json"
     log_time_ns: list[int] = field(default_factory=list)
     raws: list[bytes] = field(default_factory=list)
+    order: list[int] = field(default_factory=list)  #: position in the file (all topics)
 
     @property
     def count(self) -> int:
@@ -53,6 +58,12 @@ class BagContent:
     unknown: dict[str, str] = field(default_factory=dict)  #: topic -> why it cannot be decoded
     metadata: dict = field(default_factory=dict)
     issues: list[str] = field(default_factory=list)
+    complete: bool = True  #: every storage file was closed by its writer (MCAP footer)
+    cut_at: list[str] = field(default_factory=list)  #: "FILE at byte N of SIZE" per cut file
+    damaged: list[str] = field(default_factory=list)  #: "FILE bytes A..B" per skipped range
+    schema_problems: dict[str, str] = field(default_factory=dict)  #: type -> why unusable
+    seen: int = 0  #: messages met so far (file order across storage files)
+    types: dict = field(default_factory=dict)  #: the types the bag defines (parsed schemas)
 
     def decodable(self, topic: str) -> bool:
         t = self.topics.get(topic)
@@ -167,6 +178,12 @@ def _storage_files(p: Path, bag: BagContent) -> list[Path]:
 def _read_mcap(f: Path, data: bytes, topics, bag: BagContent, schemas) -> None:
     content = scan_mcap(f, topics, data=data)
     bag.issues.extend(f"{f.name}: {m}" for m in content.issues)
+    if not content.complete:
+        bag.complete = False
+        bag.cut_at.append(f"{f.name} at byte {content.cut_at} of {content.size}")
+    bag.damaged.extend(f"{f.name} bytes {a}..{b}" for a, b in content.damaged)
+    base = bag.seen
+    bag.seen += content.seen
     for name, entries in content.metadata.items():
         bag.metadata.setdefault("mcap", {})[name] = entries
     for cid, ch in content.channels.items():
@@ -174,17 +191,23 @@ def _read_mcap(f: Path, data: bytes, topics, bag: BagContent, schemas) -> None:
         msgtype = sch.name if sch else ""
         if sch is not None and sch.encoding in ("ros2msg", "ros2idl") and sch.data:
             schemas.setdefault(sch.name, (sch.encoding, sch.data.decode("utf-8", "replace")))
+        elif sch is not None and sch.encoding not in ("ros2msg", "ros2idl", ""):
+            bag.schema_problems[sch.name] = (f"unsupported schema encoding {sch.encoding!r} "
+                                             "(expected ros2msg)")
         enc = ch.message_encoding
         t = bag.topics.get(ch.topic)
         if t is None:
             t = bag.topics[ch.topic] = TopicData(ch.topic, msgtype, enc)
         msgs = content.messages.get(cid, [])
-        t.log_time_ns.extend(m[0] for m in msgs)
-        t.raws.extend(m[1] for m in msgs)
+        t.order.extend(base + m[0] for m in msgs)
+        t.log_time_ns.extend(m[1] for m in msgs)
+        t.raws.extend(m[2] for m in msgs)
         if enc not in ("cdr", "json"):
             bag.unknown[ch.topic] = f"message encoding {enc!r} is not supported"
         elif enc == "cdr" and not msgtype:
             bag.unknown[ch.topic] = "no schema (type unknown)"
+        elif enc == "cdr" and msgtype in bag.schema_problems:
+            bag.unknown[ch.topic] = bag.schema_problems[msgtype]
 
 
 def _read_sqlite(f: Path, topics, bag: BagContent, schemas) -> None:
@@ -208,10 +231,13 @@ def _read_sqlite(f: Path, topics, bag: BagContent, schemas) -> None:
             ids[tid] = bag.topics.setdefault(name, TopicData(name, typ, fmt))
             if fmt != "cdr":
                 bag.unknown[name] = f"serialization format {fmt!r} is not supported"
-        for tid, stamp, data in con.execute(
-                "SELECT topic_id, timestamp, data FROM messages ORDER BY id"):
+        base = bag.seen
+        for k, (tid, stamp, data) in enumerate(con.execute(
+                "SELECT topic_id, timestamp, data FROM messages ORDER BY id")):
             t = ids.get(tid)
             if t is not None:
+                t.order.append(base + k)
+                bag.seen = base + k + 1
                 t.log_time_ns.append(int(stamp))
                 t.raws.append(bytes(data))
     except sqlite3.Error as exc:
@@ -220,55 +246,24 @@ def _read_sqlite(f: Path, topics, bag: BagContent, schemas) -> None:
         con.close()
 
 
-@functools.lru_cache(maxsize=1)
-def _standard_types() -> dict:
-    from rosbags.typesys import Stores, get_typestore
-
-    return dict(get_typestore(Stores.ROS2_JAZZY).fielddefs)
-
-
 def _register_types(bag: BagContent, schemas: dict[str, tuple[str, str]]) -> None:
-    from rosbags.typesys import get_types_from_idl, get_types_from_msg
-
-    defs = dict(_standard_types())
+    defs = dict(standard_store().fielddefs)
     for name, (enc, text) in schemas.items():
         try:
-            if enc in ("ros2msg", "msg"):
-                parsed = get_types_from_msg(text, name)
-            else:
-                parsed = {}
-                sep = "=" * 80 + "\n"
-                parts = text.split(sep)[1:] if text.startswith(sep + "IDL: ") else [text]
-                for part in parts:
-                    parsed.update(get_types_from_idl(part.split("\n", 1)[1]
-                                                     if part.startswith("IDL: ") else part))
+            parsed = parse_definition(name, enc, text)
         except Exception as exc:  # noqa: BLE001 - a bad definition makes only its topics unknown
             bag.issues.append(f"type {name}: definition unparsable ({type(exc).__name__})")
+            bag.schema_problems.setdefault(name, f"bad embedded definition "
+                                                 f"({type(exc).__name__})")
             continue
         defs.update(parsed)
+        bag.types.update(parsed)
     bag.fielddefs = defs
     for t in bag.topics.values():
         if t.encoding == "cdr" and t.topic not in bag.unknown:
-            missing = _missing_types(defs, t.msgtype)
+            missing = missing_type(defs, t.msgtype)
             if missing:
                 bag.unknown[t.topic] = f"unknown type {missing} (no definition in the bag)"
-
-
-def _missing_types(defs: dict, typename: str, depth: int = 0) -> str | None:
-    from rosbags.interfaces import Nodetype
-
-    if typename not in defs:
-        return typename
-    if depth > 16:
-        return None
-    for _, desc in defs[typename][1]:
-        while desc[0] in (Nodetype.ARRAY, Nodetype.SEQUENCE):
-            desc = desc[1][0]
-        if desc[0] == Nodetype.NAME:
-            miss = _missing_types(defs, desc[1], depth + 1)
-            if miss:
-                return miss
-    return None
 
 
 # ---- JSON-encoded MCAP channels ---------------------------------------------------------

@@ -1,0 +1,115 @@
+"""The one typestore of the bag stack: ROS 2 Jazzy's standard types plus agility_msgs,
+registered from the .msg text (installed share directory, or the source tree), and the
+registration of the definitions a bag embeds (``ros2msg`` or ``ros2idl``)."""
+
+from __future__ import annotations
+
+import functools
+import pathlib
+
+from rosbags.interfaces import Nodetype
+from rosbags.typesys import Stores, get_types_from_idl, get_types_from_msg, get_typestore
+from rosbags.typesys.store import Typestore
+
+AGILITY_MSGS = ("AircraftState", "PilotCommand", "ManeuverEvent", "AgilityMetric",
+                "AgilityMetricArray")
+SEP = "=" * 80 + "\n"
+#: types whose first field is a time stamp (directly, or as a std_msgs/Header)
+_STAMP_TYPES = ("builtin_interfaces/msg/Time", "std_msgs/msg/Header")
+
+
+def msg_dir() -> pathlib.Path:
+    """Where the agility_msgs .msg files are: the ament share dir, else the source tree."""
+    try:
+        from ament_index_python.packages import get_package_share_directory
+
+        d = pathlib.Path(get_package_share_directory("agility_msgs")) / "msg"
+        if d.is_dir():
+            return d
+    except Exception:  # noqa: BLE001 - no ROS environment: fall back to the sources
+        pass
+    return pathlib.Path(__file__).resolve().parents[3] / "agility_msgs" / "msg"
+
+
+@functools.lru_cache(maxsize=1)
+def typestore() -> Typestore:
+    """Jazzy's standard types plus the agility messages."""
+    store = get_typestore(Stores.ROS2_JAZZY)
+    d = msg_dir()
+    types = {}
+    for name in AGILITY_MSGS:
+        types.update(get_types_from_msg((d / f"{name}.msg").read_text(),
+                                        f"agility_msgs/msg/{name}"))
+    store.register(types)
+    return store
+
+
+def standard_store() -> Typestore:
+    """A fresh store with Jazzy's standard types only (bags register their own into it)."""
+    return get_typestore(Stores.ROS2_JAZZY)
+
+
+def parse_definition(name: str, encoding: str, text: str) -> dict:
+    """The types of one embedded definition (rosbag2's concatenated ros2msg or ros2idl)."""
+    if encoding in ("ros2msg", "msg"):
+        return get_types_from_msg(text, name)
+    parsed: dict = {}
+    parts = text.split(SEP)[1:] if text.startswith(SEP + "IDL: ") else [text]
+    for part in parts:
+        parsed.update(get_types_from_idl(part.split("\n", 1)[1]
+                                         if part.startswith("IDL: ") else part))
+    return parsed
+
+
+def missing_type(fielddefs, typename: str, depth: int = 0) -> str | None:
+    """The first type ``typename`` needs (itself or nested) that is not defined, or None."""
+    if typename not in fielddefs:
+        return typename
+    if depth > 16:
+        return None
+    for _, desc in fielddefs[typename][1]:
+        while desc[0] in (Nodetype.ARRAY, Nodetype.SEQUENCE):
+            desc = desc[1][0]
+        if desc[0] == Nodetype.NAME:
+            miss = missing_type(fielddefs, desc[1], depth + 1)
+            if miss:
+                return miss
+    return None
+
+
+def leading_stamp(fielddefs, typename: str) -> bool:
+    """True if the type's first field is a stamp (Time, or a Header): its CDR bytes 4..12
+    are then (int32 sec, uint32 nanosec) of that stamp."""
+    fields = fielddefs.get(typename, (None, []))[1]
+    if not fields:
+        return typename == "builtin_interfaces/msg/Time"
+    desc = fields[0][1]
+    return desc[0] == Nodetype.NAME and desc[1] in _STAMP_TYPES
+
+
+def stamp_ns(raw: bytes) -> int:
+    """The leading stamp of a CDR message (see :func:`leading_stamp`) in nanoseconds."""
+    order = "little" if raw[1] == 1 else "big"
+    sec = int.from_bytes(raw[4:8], order, signed=True)
+    return sec * 1_000_000_000 + int.from_bytes(raw[8:12], order)
+
+
+def msgdef(msgtype: str) -> tuple[str, str]:
+    """(definition, RIHS01 hash) to embed for ``msgtype``: the rosbag2 concatenated format,
+    with the original .msg text (comments and units included) for the agility types."""
+    store = typestore()
+    generated, _ = store.generate_msgdef(msgtype, ros_version=2)
+    parts = generated.split(SEP)
+    d = msg_dir()
+
+    def original(name: str, text: str) -> str:
+        pkg, _, short = name.rpartition("/")
+        if pkg.startswith("agility_msgs") and short in AGILITY_MSGS:
+            return (d / f"{short}.msg").read_text().rstrip("\n") + "\n"
+        return text
+
+    out = [original(msgtype, parts[0])]
+    for part in parts[1:]:
+        head, _, body = part.partition("\n")
+        out.append(f"{head}\n{original(head.removeprefix('MSG: '), body)}")
+    return SEP.join(out), store.hash_rihs01(msgtype)
