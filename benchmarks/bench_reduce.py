@@ -42,7 +42,8 @@ def _best(func, repeats: int) -> float:
 
 
 def make_bag(path: Path, repeat: int) -> tuple[Path, int]:
-    from agility_metrics.reduction import synth
+    sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))
+    from support import synth  # the test fixtures' synthetic bags
 
     runs = [(n, *synth.flight(n)) for n in CARD] * repeat
     msgs = synth.project_messages(runs)
@@ -70,10 +71,10 @@ def main(argv: list[str] | None = None) -> int:
     if args.quick:
         args.repeat, args.runs = 1, 1
 
-    from agility_metrics.bag.topics import STATE
-    from agility_metrics.reduction import ReduceOptions, reduce_inputs
     from agility_metrics.bag.columns import decode_columns
     from agility_metrics.bag.storage import read_bag
+    from agility_metrics.bag.topics import STATE
+    from agility_metrics.reduction import ReduceOptions, reduce_inputs
     from agility_metrics.reduction.report import write_report
     from agility_sim.channels import CHANNELS
 

@@ -4,8 +4,9 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from agility_metrics.reduction import reduce_inputs, synth
+from agility_metrics.reduction import reduce_inputs
 from agility_metrics.reduction.detect import detect, runs
+from support import synth
 
 pytestmark = pytest.mark.slow
 

@@ -9,10 +9,11 @@ import subprocess
 from pathlib import Path
 
 import pytest
-from agility_metrics.reduction import load_channel_map, reduce_inputs, synth
+from agility_metrics.reduction import load_channel_map, reduce_inputs
 from agility_metrics.reduction.channel_map import parse_channel_map
 from agility_metrics.reduction.errors import ChannelMapError
 from agility_metrics.reduction.reduce import ReduceOptions
+from support import synth
 
 pytestmark = pytest.mark.slow
 

@@ -9,14 +9,15 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from agility_metrics.reduction import reduce_input, synth
-from agility_metrics.bag.storage import read_bag
 from agility_metrics.bag.columns import decode_columns
+from agility_metrics.bag.storage import read_bag
+from agility_metrics.reduction import reduce_input
 from agility_metrics.reduction.channel_map import parse_channel_map
 from agility_metrics.reduction.errors import ChannelMapError
 from agility_metrics.reduction.reduce import ReduceOptions
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
+from support import synth
 
 pytestmark = pytest.mark.slow
 
@@ -96,7 +97,8 @@ def test_mutated_csvs(tmp_path_factory, cut, flips, spans, drop):
     from agility_metrics.reduction import load_channel_map
     from agility_metrics.reduction.reduce import ReduceOptions as RO
 
-    cmap = load_channel_map(Path(synth.__file__).parent / "examples" / "foreign_csv_map.yaml")
+    cmap = load_channel_map(Path(__file__).resolve().parents[2] / "ros2_ws/src/agility_metrics"
+                            "/agility_metrics/reduction/examples/foreign_csv_map.yaml")
     res = reduce_input(f, RO(channel_map=cmap, keep_history=False))
     assert res.error is None or "\n" not in res.error
 

@@ -33,7 +33,8 @@ scissors' reversal TA (its end is a sub-sample |p| < 5 deg/s instant at 20 Hz).
 from __future__ import annotations
 
 import pytest
-from agility_metrics.reduction import reduce_inputs, synth
+from agility_metrics.reduction import reduce_inputs
+from support import synth
 
 pytestmark = pytest.mark.slow
 

@@ -8,15 +8,15 @@ import math
 
 import numpy as np
 import pytest
-from agility_metrics.reduction import synth
-from agility_metrics.bag.storage import read_bag
 from agility_metrics.bag.columns import decode_columns, field_kinds
+from agility_metrics.bag.scan import scan_mcap
+from agility_metrics.bag.storage import read_bag
 from agility_metrics.reduction.channel_map import parse_channel_map
 from agility_metrics.reduction.csv_reader import read_csv
 from agility_metrics.reduction.errors import ChannelMapError
 from agility_metrics.reduction.extract import extract
-from agility_metrics.bag.scan import scan_mcap
 from agility_metrics.reduction.units import unit
+from support import synth
 
 
 @pytest.fixture(scope="module")

@@ -13,7 +13,8 @@ import math
 from pathlib import Path
 
 import pytest
-from agility_metrics.reduction import reduce_inputs, synth
+from agility_metrics.reduction import reduce_inputs
+from support import synth
 
 ROOT = Path(__file__).resolve().parents[2]
 #: equal to 1e-9 relative, except where the metric searches from a phase hint that the

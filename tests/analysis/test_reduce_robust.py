@@ -13,8 +13,9 @@ from pathlib import Path
 import numpy as np
 import pytest
 from agility_metrics.bag import topics
-from agility_metrics.reduction import reduce_inputs, synth
+from agility_metrics.reduction import reduce_inputs
 from agility_metrics.reduction.errors import UnreadableError
+from support import synth
 
 pytestmark = pytest.mark.slow
 
@@ -74,7 +75,8 @@ def test_writer_killed_mid_run(runs, tmp_path):
     data.write_bytes(pickle.dumps(runs))
     n_msgs = len(synth.project_messages(runs))
     kill_at = int(0.8 * n_msgs)
-    code = ("import pickle, sys\nfrom agility_metrics.reduction import synth\n"
+    code = (f"import pickle, sys\nsys.path.insert(0, {str(ROOT / 'tests')!r})\n"
+            "from support import synth\n"
             f"runs = pickle.loads(open({str(data)!r}, 'rb').read())\n"
             f"synth.write_project_bag({str(tmp_path / 'killed')!r}, runs, chunk_bytes=32768, "
             f"kill_after={kill_at})\n")

@@ -9,11 +9,10 @@ import json
 import subprocess
 
 import pytest
-from agility_metrics.study.records import read_study_info
 from agility_metrics.study.driver import worker_domains
 from agility_metrics.study.headless import fly_one
 from agility_metrics.study.matrix import reduced_matrix
-from agility_metrics.study.records import read_record
+from agility_metrics.study.records import read_record, read_study_info
 from agility_metrics.trajectory import trajectory_outputs
 from conftest import AGILITY
 

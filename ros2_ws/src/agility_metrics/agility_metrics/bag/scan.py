@@ -338,8 +338,8 @@ def scan_mcap(path: str | Path, topics: set[str] | None = None,
             nxt = _resync(data, exc.offset, end)
             if nxt is None:
                 content.cut_at = exc.offset
-                content.issues.append(f"truncated: cut at byte {exc.offset} of {len(data)}: {exc}; "
-                                      "read everything before it")
+                content.issues.append(f"truncated: cut at byte {exc.offset} of {len(data)}: "
+                                      f"{exc}; read everything before it")
                 break
             content.damaged.append((exc.offset, nxt))
             content.issues.append(f"damaged at bytes {exc.offset}..{nxt}: {exc}; skipped to "
@@ -350,6 +350,9 @@ def scan_mcap(path: str | Path, topics: set[str] | None = None,
         if content.cut_at is None:
             content.cut_at = len(data)
         content.issues.append("no footer: the writer did not close the file (killed?)")
+    elif data[-8:] != MAGIC:
+        content.issues.append("the summary (index) after the data is cut: the data section "
+                              "is complete; read without the index")
     else:
         _check_summary(data, content)
     # messages of channels never declared cannot be decoded

@@ -94,10 +94,11 @@ def stamp_ns(raw: bytes) -> int:
     return sec * 1_000_000_000 + int.from_bytes(raw[8:12], order)
 
 
-def msgdef(msgtype: str) -> tuple[str, str]:
-    """(definition, RIHS01 hash) to embed for ``msgtype``: the rosbag2 concatenated format,
-    with the original .msg text (comments and units included) for the agility types."""
-    store = typestore()
+def msgdef(msgtype: str, store: Typestore | None = None) -> tuple[str, str]:
+    """(definition, RIHS01 hash) to embed for ``msgtype`` (from ``store``, default the
+    project's): the rosbag2 concatenated format, with the original .msg text (comments and
+    units included) for the agility types."""
+    store = store or typestore()
     generated, _ = store.generate_msgdef(msgtype, ros_version=2)
     parts = generated.split(SEP)
     d = msg_dir()

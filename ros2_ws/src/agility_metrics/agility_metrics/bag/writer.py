@@ -109,12 +109,15 @@ class BagWriter:
         self._chunk_first, self._chunk_last = 2**63 - 1, 0
         self._chunk_opened = time.monotonic()
 
-    def add_topic(self, topic: str, msgtype: str, qos: list[dict] | None = None) -> None:
+    def add_topic(self, topic: str, msgtype: str, qos: list[dict] | None = None,
+                  store=None, definition: tuple[str, str] | None = None) -> None:
         """Register a topic; its type's full definition is embedded in the bag. ``qos`` is
-        the publishers' offered QoS (dicts as in rosbag2's metadata, see ``dump_qos``)."""
+        the publishers' offered QoS (dicts as in rosbag2's metadata, see ``dump_qos``);
+        ``store`` a typestore that defines ``msgtype`` (default: the project's), or
+        ``definition`` the (text, RIHS01 hash) to embed as it is."""
         if topic in self.topics:
             raise BagError(self.path, f"topic {topic} registered twice")
-        text, rihs01 = msgdef(msgtype)
+        text, rihs01 = definition if definition is not None else msgdef(msgtype, store)
         sid = self._schemas.get(msgtype)
         if sid is None:
             sid = self._schemas[msgtype] = len(self._schemas) + 1

@@ -1,6 +1,6 @@
 # Channel map of a foreign flight-test bag (rosbag2/MCAP) with its own message types.
-# The bag: reduction.synth.write_foreign_bag (fti_msgs/AirData, Inertial, Loads, Engine),
-# or make one with:  tools/env.sh python -m agility_metrics.reduction.examples.make_examples DIR
+# The bag (fti_msgs/AirData, Inertial, Loads, Engine): make one from a checkout with
+#   tools/env.sh python tools/make_reduce_examples.py DIR
 name: FTI bag (fti_msgs, English units)
 aircraft: f99a
 time: header                      # header.stamp of each message (epoch time)

@@ -1,5 +1,5 @@
 # Channel map of a legacy-simulator CSV export: ';'-separated, a units row, English units,
-# heading 0..360 deg. The file: reduction.synth.write_foreign_csv, or make_examples.py.
+# heading 0..360 deg. The file: tools/make_reduce_examples.py.
 name: legacy 6-DOF export (ft, kt, deg)
 aircraft: f99a
 time: {column: TIME, units: s}

@@ -1,4 +1,6 @@
-"""Synthetic inputs for the reduction's tests, examples and benchmark (ROS-free).
+"""Synthetic inputs for the reduction's tests, the reduce examples and benchmark (ROS-free;
+a test fixture, not part of the product). Bags are written with the product's own writer
+(:class:`agility_metrics.bag.BagWriter`).
 
 - :func:`flight`: a headless run of a library maneuver (cached per process);
 - :func:`write_project_bag`: a bag as this project records it (AircraftState,
@@ -27,7 +29,6 @@ from agility_sim.units import LBF_N as LBF
 
 from agility_metrics.bag import topics
 
-MSG_DIR = Path(__file__).resolve().parents[3] / "agility_msgs" / "msg"
 
 #: measurement noise (1 sigma, SI) of a typical flight-test instrumentation fit
 NOISE_SIGMA = {
@@ -65,9 +66,8 @@ def flight(name: str, mach: float | None = None, **overrides: float
 
 def live_metrics(name: str, history, events, params=None) -> dict:
     """The metrics a live metric node computes for this run (script events, card params)."""
-    from agility_sim.aircraft import load_aircraft
-
     from agility_metrics.maneuver_metrics import compute_maneuver_metrics, metric_context
+    from agility_sim.aircraft import load_aircraft
 
     ctx = metric_context(load_aircraft("f99a"), name, history, params)
     return compute_maneuver_metrics(name, history, events, ctx)
@@ -128,17 +128,11 @@ def _header(store, t_s: float, frame: str = "ned"):
     return make_msg(store, "std_msgs/msg/Header", {"stamp": _stamp(store, t_s), "frame_id": frame})
 
 
-@functools.lru_cache(maxsize=1)
 def project_typestore():
-    """Jazzy standard types plus agility_msgs, from the .msg files of the source tree."""
-    from rosbags.typesys import Stores, get_types_from_msg, get_typestore
+    """The project's typestore (Jazzy standard types plus agility_msgs)."""
+    from agility_metrics.bag.typestore import typestore
 
-    store = get_typestore(Stores.ROS2_JAZZY)
-    types = {}
-    for f in sorted(MSG_DIR.glob("*.msg")):
-        types.update(get_types_from_msg(f.read_text(), f"agility_msgs/msg/{f.stem}"))
-    store.register(types)
-    return store
+    return typestore()
 
 
 def project_messages(runs: list[tuple[str, dict, list[dict], dict]], metrics: bool = True,
@@ -211,30 +205,21 @@ def write_messages(path: str | Path, messages: list[tuple[str, int, bytes]],
     import os
     import signal
 
-    from rosbags.rosbag2 import StoragePlugin, Writer
-    from rosbags.rosbag2.storage_mcap import McapWriter
-
-    class _Small(McapWriter):
-        def write(self, connection, timestamp, data):
-            super().write(connection, timestamp, data)
-            if chunk_bytes and self.chunk.bio.tell() > chunk_bytes:
-                self.close_chunk()
-                self.bio.flush()
-
-    class _W(Writer):
-        STORAGE_PLUGINS = {**Writer.STORAGE_PLUGINS, StoragePlugin.MCAP: _Small}
+    from agility_metrics.bag import BagWriter
 
     store = store or project_typestore()
     types = types or PROJECT_TOPICS
     p = Path(path)
     used = {m[0] for m in messages}
-    with _W(p, version=9, storage_plugin=StoragePlugin.MCAP) as w:
-        conns = {t: w.add_connection(t, ty, typestore=store) for t, ty in types.items()
-                 if t in used}
-        for k, (topic, ns, raw) in enumerate(messages):
-            w.write(conns[topic], ns, raw)
-            if kill_after is not None and k + 1 >= kill_after:
-                os.kill(os.getpid(), signal.SIGKILL)
+    w = BagWriter(p, chunk_size=chunk_bytes or 2**20, chunk_period_s=math.inf)
+    for t, ty in types.items():
+        if t in used:
+            w.add_topic(t, ty, store=store)
+    for k, (topic, ns, raw) in enumerate(messages):
+        w.write(topic, ns, raw)
+        if kill_after is not None and k + 1 >= kill_after:
+            os.kill(os.getpid(), signal.SIGKILL)
+    w.close()
     return p
 
 
@@ -346,22 +331,35 @@ def foreign_samples(h: dict, t0_epoch_s: float = 1.7e9) -> dict[str, list[tuple[
 
 def write_foreign_bag(path: str | Path, h: dict, unknown_topic: bool = True,
                       storage: str = "mcap") -> Path:
-    """The flight ``h`` as a foreign flight-test rosbag2 bag (see the module docstring)."""
+    """The flight ``h`` as a foreign flight-test rosbag2 bag (see the module docstring):
+    MCAP through the project's writer, or SQLite 3 (``storage="sqlite3"``) through rosbags'
+    (a bag as another tool writes it)."""
+    from agility_metrics.bag import BagWriter
     from rosbags.rosbag2 import StoragePlugin, Writer
 
     store = foreign_typestore()
     p = Path(path)
-    plugin = StoragePlugin.MCAP if storage == "mcap" else StoragePlugin.SQLITE3
     samples = foreign_samples(h)
     msgs = []
-    with Writer(p, version=9, storage_plugin=plugin) as w:
+    video = ("/fti/video_meta", "vendor_msgs/msg/FrameMeta", "RIHS01_" + "0" * 64)
+    if storage == "mcap":
+        w = BagWriter(p, chunk_size=2**20, chunk_period_s=math.inf)
+        for topic, (typ, _) in FOREIGN_TOPICS.items():
+            w.add_topic(topic, typ, store=store)
+        if unknown_topic:  # a topic whose type the bag does not define (schema without text)
+            w.add_topic(video[0], video[1], definition=("", video[2]))
+        write = w.write
+    else:
+        w = Writer(p, version=9, storage_plugin=StoragePlugin.SQLITE3)
+        w.open()
         conns = {topic: w.add_connection(topic, typ, typestore=store)
                  for topic, (typ, _) in FOREIGN_TOPICS.items()}
         if unknown_topic:
-            # a topic whose type the bag does not define (schema without text)
-            conns["/fti/video_meta"] = w.add_connection(
-                "/fti/video_meta", "vendor_msgs/msg/FrameMeta", msgdef="",
-                rihs01="RIHS01_" + "0" * 64)
+            conns[video[0]] = w.add_connection(video[0], video[1], msgdef="", rihs01=video[2])
+
+        def write(topic, ns, raw):
+            w.write(conns[topic], ns, raw)
+    try:
         for topic, rows in samples.items():
             typ = FOREIGN_TOPICS[topic][0]
             for i, (t, vals) in enumerate(rows):
@@ -382,7 +380,9 @@ def write_foreign_bag(path: str | Path, h: dict, unknown_topic: bool = True,
                       + bytes(8)) for k in range(3)]
         msgs.sort(key=lambda m: m[0])
         for t, topic, raw in msgs:
-            w.write(conns[topic], int(round(t * 1e9)), raw)
+            write(topic, int(round(t * 1e9)), raw)
+    finally:
+        w.close()
     return p
 
 

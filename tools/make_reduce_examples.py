@@ -1,6 +1,7 @@
-"""Write example foreign inputs for the channel maps beside this file.
+"""Write example foreign inputs for the reduction's example channel maps
+(``agility_metrics/reduction/examples/``), from the test fixtures' synthetic flights.
 
-    tools/env.sh python -m agility_metrics.reduction.examples.make_examples OUT_DIR
+    tools/env.sh python tools/make_reduce_examples.py OUT_DIR
     ./agility reduce OUT_DIR/fti_bag --channels .../foreign_bag_map.yaml --report OUT_DIR/r1
     ./agility reduce OUT_DIR/legacy.csv --channels .../foreign_csv_map.yaml --report OUT_DIR/r2
 
@@ -14,9 +15,11 @@ from __future__ import annotations
 import sys
 from pathlib import Path
 
-from agility_metrics.reduction import synth
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT / "tests"))
+from support import synth  # noqa: E402 - the test fixtures' synthetic flights
 
-HERE = Path(__file__).resolve().parent
+HERE = ROOT / "ros2_ws/src/agility_metrics/agility_metrics/reduction/examples"
 
 
 def main(argv: list[str] | None = None) -> int:
