@@ -12,8 +12,9 @@ Everything is measured in the same run, on this machine, and reported as ratios:
    (CAP_SYS_NICE, e.g. root), else at niceness -10, else normally; the flight-dynamics
    log says which;
 3. the recorder: messages/s it records from a publisher that sends as fast as reliable
-   flow control lets it, with the count of messages lost (goal 0), beside the raw rate of
-   the bag writer alone.
+   flow control lets it (each state stamped with its send time, which the recorder logs as
+   the state's time), with the count of messages lost (goal 0), beside the raw rate of the
+   bag writer alone.
 
 Options: --steps-maneuver NAME (default combat_cycle), --realtime-s SECONDS (default 10),
 --recorder-messages N (default 20000), --json.
@@ -72,7 +73,7 @@ PINGPONG = textwrap.dedent("""
 """)
 
 BLASTER = textwrap.dedent("""
-    import sys, time, rclpy
+    import struct, sys, time, rclpy
     from rclpy.duration import Duration
     from rclpy.node import Node
     from rclpy.serialization import serialize_message
@@ -88,10 +89,12 @@ BLASTER = textwrap.dedent("""
     raw = []
     for k in range(n):
         m = AircraftState(step=k, time_s=k * 0.01, mach=0.4)
-        raw.append(serialize_message(m))
+        raw.append(bytearray(serialize_message(m)))
     t0 = time.perf_counter()
     for k, data in enumerate(raw):
-        pub.publish(data)
+        # the recorder logs a state at its header stamp: stamp it with the send time
+        struct.pack_into("<iI", data, 4, *divmod(time.time_ns(), 1_000_000_000))
+        pub.publish(bytes(data))
         if k % 1000 == 999:
             pub.wait_for_all_acked(Duration(seconds=30))
     pub.wait_for_all_acked(Duration(seconds=30))

@@ -93,12 +93,36 @@ def test_missing_bag_as_a_process(tmp_path):
     assert_one_line_error(replay_process(tmp_path / "nothing", "--json"), "no such file")
 
 
-def test_truncated_bag_without_a_complete_maneuver_is_refused_on_recover(tmp_path):
+def test_truncated_bag_without_a_state_is_refused_on_recover(tmp_path):
     bag = tmp_path / "cut"
     shutil.copytree(REFERENCE, bag)
     mcap = next(bag.glob("*.mcap"))
-    mcap.write_bytes(mcap.read_bytes()[:20000])
-    assert_one_line_error(replay(bag, "--recover"), str(bag), "no complete maneuver")
+    mcap.write_bytes(mcap.read_bytes()[:20000])  # the definitions and the run description
+    assert_one_line_error(replay(bag, "--recover"), str(bag), "no state recorded before "
+                          "the cut", "byte")
+
+
+@pytest.mark.graph
+@pytest.mark.parametrize("fraction", [0.3, 0.5, 0.8])
+def test_cut_bag_replays_to_the_cut(tmp_path, fraction):
+    """A bag cut mid-maneuver (a killed recorder): --recover replays what was recorded,
+    says where the cut is, and the metric nodes report on the states before it."""
+    bag = tmp_path / "cut"
+    shutil.copytree(REFERENCE, bag)
+    mcap = next(bag.glob("*.mcap"))
+    data = mcap.read_bytes()
+    mcap.write_bytes(data[: int(len(data) * fraction)])
+    (bag / "metadata.yaml").unlink()
+    p = replay_process(bag, "--recover", "--json")
+    assert p.returncode in (0, 1), p.stderr  # 1: the maneuver did not complete
+    assert "Traceback" not in p.stderr
+    assert f"recovered {bag}: cut: {mcap.name} at byte" in p.stderr
+    import json
+
+    out = json.loads(p.stdout)
+    assert out["maneuver"] == "loaded_roll" and out["metrics"], out
+    if not out["completed"]:
+        assert "the bag ends here" in out["end_reason"]
 
 
 def test_schemaless_channel_is_an_unknown_type(tmp_path):

@@ -143,9 +143,9 @@ def test_discovery_counts_follow_the_graph():
     from agility_sim.card import CardEntry
 
     specs = card_graph([CardEntry("loaded_roll")], "f99a", None)
-    from agility_graph.launcher import _expected
+    from agility_graph.launcher import expected_counts
 
-    _expected(specs)
+    expected_counts(specs)
     fd = next(s for s in specs if s.name == "flight_dynamics")
     counts = dict(x.split("=") for x in fd.params["expected_subscribers"])
     assert counts["/agility/state"] == "8"  # pilot, six metric nodes, recorder

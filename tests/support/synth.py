@@ -22,13 +22,11 @@ import math
 from pathlib import Path
 
 import numpy as np
+from agility_metrics.bag import topics
 from agility_sim.events import EventKind, event_dicts
 from agility_sim.units import FT_M as FT
 from agility_sim.units import KT_MPS as KT
 from agility_sim.units import LBF_N as LBF
-
-from agility_metrics.bag import topics
-
 
 #: measurement noise (1 sigma, SI) of a typical flight-test instrumentation fit
 NOISE_SIGMA = {

@@ -15,6 +15,7 @@ import faulthandler
 import json
 import os
 import signal
+import threading
 import time
 from collections.abc import Callable
 
@@ -29,6 +30,8 @@ from std_msgs.msg import String, UInt32
 from agility_graph.qos import GO, READY, Topic, message_class
 
 READY_POLL_S = 0.01
+LIVENESS_PERIOD_S = 0.5  #: how often a launched node checks that its launcher lives
+EXIT_GRACE_S = 2.0  #: how long a stopped node may take to tear down DDS before it exits
 
 
 def parse_counts(items: list[str]) -> dict[str, int]:
@@ -70,6 +73,10 @@ class GraphNode(Node):
         self._go_sub = self.create_subscription(UInt32, GO.name, self._on_go, GO.qos)
         self._waiting_since = time.monotonic()
         self._ready_timer = self.create_timer(READY_POLL_S, self._check_ready, clock=self.steady)
+        # started by the launcher: stop when it is gone (the parent-death signal's backup)
+        self.launcher_pid = int(self.param("launcher_pid", 0))
+        if self.launcher_pid:
+            self.create_timer(LIVENESS_PERIOD_S, self._check_launcher, clock=self.steady)
 
     def set_priority(self, fifo_priority: int, niceness: int) -> None:
         """Scheduling for the real-time loop: SCHED_FIFO at ``fifo_priority`` (1..99) if
@@ -140,6 +147,12 @@ class GraphNode(Node):
             {"node": self.get_name(), "pid": os.getpid(), "ready": True})))
         self.get_logger().info("ready: every endpoint matched its expected peers")
         self.on_ready()
+
+    def _check_launcher(self) -> None:
+        if os.getppid() != self.launcher_pid and not self.stop_requested:
+            self.get_logger().warning(f"the launcher (pid {self.launcher_pid}) is gone: "
+                                      "stopping")
+            self.stop_requested = True
 
     def _on_go(self, msg: UInt32) -> None:
         if int(msg.data) > self.go_index:
@@ -218,16 +231,20 @@ def run_node(factory: Callable[[], GraphNode], args: list[str] | None = None) ->
     rclpy.init(args=args, signal_handler_options=SignalHandlerOptions.NO)
     node: GraphNode | None = None
     code = 0
+    early: list[int] = []  #: a stop requested while the node was still being built
 
     def request_stop(signum, _frame) -> None:
         if node is not None:
             node.stop_requested = True
+        else:
+            early.append(signum)
 
     signal.signal(signal.SIGINT, request_stop)
     signal.signal(signal.SIGTERM, request_stop)
     executor = SingleThreadedExecutor()
     try:
         node = factory()
+        node.stop_requested = node.stop_requested or bool(early)
         executor.add_node(node)
         while rclpy.ok() and not node.stop_requested:
             node.spin_step(executor)
@@ -246,6 +263,11 @@ def run_node(factory: Callable[[], GraphNode], args: list[str] | None = None) ->
             except Exception:  # noqa: BLE001 - already failing
                 pass
     finally:
+        # the node's work is done (the recorder has closed its bag): if tearing down DDS
+        # hangs (peers that vanished at once), exit anyway
+        reaper = threading.Timer(EXIT_GRACE_S, os._exit, args=(code,))
+        reaper.daemon = True
+        reaper.start()
         if node is not None:
             executor.remove_node(node)
             node.destroy_node()

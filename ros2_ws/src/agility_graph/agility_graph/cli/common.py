@@ -51,6 +51,26 @@ def add_aircraft_arg(p: argparse.ArgumentParser) -> None:
                         "to a YAML file (default: f99a)")
 
 
+def add_domain_arg(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--domain-id", metavar="N", default=None,
+                   help="graph mode: join ROS domain N (0..232) on purpose; by default every "
+                        "run gets a private domain of its own, discovery on this host only")
+
+
+def graph_domain(args) -> int | None:
+    """The graph run's domain: --domain-id N, or None for a private one. The inherited
+    ROS_DOMAIN_ID is checked too; either bad value is a one-line error, exit 2."""
+    from agility_graph.launcher.domains import DomainError, check_environment, parse_domain_id
+
+    try:
+        check_environment()
+        value = getattr(args, "domain_id", None)
+        return None if value is None else parse_domain_id(value)
+    except DomainError as exc:
+        fail(str(exc))
+    return None
+
+
 def get_aircraft(name: str) -> Aircraft:
     return load_aircraft(name)
 

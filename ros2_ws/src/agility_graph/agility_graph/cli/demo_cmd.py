@@ -10,6 +10,7 @@ envelope charts into ``--out``.
 from __future__ import annotations
 
 import math
+import os
 from pathlib import Path
 from typing import NamedTuple
 
@@ -19,9 +20,11 @@ from agility_sim.units import DEG_RAD, FT_M
 
 from agility_graph.cli.common import (
     add_aircraft_arg,
+    add_domain_arg,
     check_output_path,
     fail,
     get_aircraft,
+    graph_domain,
     print_json,
 )
 
@@ -103,6 +106,7 @@ def register(sub) -> None:
                    help="directory of the envelope charts (default: out)")
     p.add_argument("--no-charts", action="store_true", help="skip the envelope charts")
     p.add_argument("--json", action="store_true", help="print the comparison as JSON")
+    add_domain_arg(p)
     p.set_defaults(func=run)
 
 
@@ -131,7 +135,9 @@ def _fly_graph(args, entries) -> tuple[list[dict], Path]:
     from agility_graph.cli.graph_runs import run_graph, summaries_from_bag
     from agility_graph.launcher import project_root, run_card, utc_stamp
 
-    bag = Path(args.bag) if args.bag else project_root() / "bags" / "demo" / utc_stamp()
+    domain = graph_domain(args)
+    bag = Path(args.bag) if args.bag else (project_root() / "bags" / "demo"
+                                           / f"{utc_stamp()}-{os.getpid()}")
     if bag.exists():
         fail(f"--bag {bag}: exists already; give a new bag directory")
     bag.parent.mkdir(parents=True, exist_ok=True)
@@ -139,7 +145,7 @@ def _fly_graph(args, entries) -> tuple[list[dict], Path]:
         print(f"flying the standard card ({len(entries)} maneuvers) through the node graph; "
               f"recording to {bag}", flush=True)
     result = run_graph(lambda: run_card([entry_of(_build(e)) for e in entries], args.aircraft,
-                                        bag))
+                                        bag, domain_id=domain))
     return summaries_from_bag(bag, result, recover=not result.ok), bag
 
 

@@ -8,6 +8,7 @@ from agility_sim.maneuvers.library import COMMON_PARAMS, parse_value
 
 from agility_graph.cli.common import (
     add_aircraft_arg,
+    add_domain_arg,
     check_altitude_ft,
     check_mach,
     check_output_path,
@@ -49,6 +50,7 @@ def register(sub) -> None:
     p.add_argument("--json", action="store_true", help="print the outcome as JSON")
     p.add_argument("--bag", metavar="DIR", help="graph mode: record to this bag directory")
     p.add_argument("--realtime", action="store_true", help="graph mode: step on the wall clock")
+    add_domain_arg(p)
     p.set_defaults(func=run)
 
 

@@ -9,7 +9,11 @@ the launcher releases it (which it does once the metric nodes have published man
 i - 1's metrics). The latched run description is published first. ``skip_topics`` are not
 replayed (the launcher skips the recorded metrics, which the metric nodes recompute).
 
-Parameters: bag, rate, recover (read a truncated bag up to its last complete chunk),
+A bag read with ``recover`` (cut, or with a damaged range skipped) is played to where it
+ends: a maneuver the bag ends in gets an ABORT event after its last recorded state, whose
+reason says that the bag ends there, so the metric nodes report on what was recorded.
+
+Parameters: bag, rate, recover (read a cut or damaged bag: every message that checks out),
 skip_topics, ack_every, and the handshake parameters.
 """
 
@@ -55,6 +59,8 @@ class Player(GraphNode):
                 continue
             self.pubs[name] = self.pub(Topic(name, typ, topic_qos(name)))
         self.segments = self.split(bag)
+        if bag.recovered:
+            self.end_where_the_bag_ends(bag)
         self.segment = 0
         self.position = 0
         self.playing = False
@@ -84,6 +90,38 @@ class Player(GraphNode):
         if info and RUN_INFO.name in self.pubs:
             self.pubs[RUN_INFO.name].publish(info[-1].raw)
         return [segments[i] for i in sorted(segments)]
+
+    def end_where_the_bag_ends(self, bag) -> None:
+        """Close an unfinished last maneuver with an ABORT at its last recorded state."""
+        from agility_metrics.bag import BagMessage
+        from agility_msgs.msg import ManeuverEvent
+        from rclpy.serialization import serialize_message
+
+        if not self.segments:
+            return
+        seg = self.segments[-1]
+        events = [bag.decode(m) for m in seg if m.topic == EVENT.name]
+        if any(int(e.event) in (ManeuverEvent.END, ManeuverEvent.ABORT) for e in events):
+            return
+        states = [m for m in seg if m.topic == STATE.name]
+        if not states:
+            return
+        last = bag.decode(states[-1])
+        info = bag.run_info()
+        i = int(last.maneuver_index)
+        mans = info.get("maneuvers", [])
+        e = ManeuverEvent(maneuver_index=i, step=int(last.step), time_s=float(last.time_s),
+                          maneuver=str(mans[i]["name"]) if i < len(mans) else "",
+                          phase="", event=ManeuverEvent.ABORT,
+                          reason=f"the bag ends here ({bag.cut or 'damaged'}): not flown "
+                                 "to its end")
+        e.header.stamp.sec = int(last.header.stamp.sec)
+        e.header.stamp.nanosec = int(last.header.stamp.nanosec)
+        if EVENT.name not in self.pubs:
+            self.pubs[EVENT.name] = self.pub(EVENT)
+        seg.append(BagMessage(EVENT.name, EVENT.type, states[-1].log_time_ns,
+                              serialize_message(e)))
+        self.get_logger().info(f"maneuver {i}: the bag ends at step {last.step}; ended there")
 
     def spin_step(self, executor) -> None:
         if self.finished or not self.playing:

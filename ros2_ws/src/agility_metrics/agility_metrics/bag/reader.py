@@ -12,7 +12,6 @@ and what was skipped.
 from __future__ import annotations
 
 import json
-import struct
 from dataclasses import dataclass, field
 from pathlib import Path
 

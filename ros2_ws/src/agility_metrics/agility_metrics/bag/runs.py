@@ -14,7 +14,6 @@ from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
-
 from agility_sim.events import EventKind, event_dicts, is_closing
 from agility_sim.state import FLAG_ENDED
 
@@ -124,15 +123,10 @@ def read_history(path: str | Path) -> dict[str, np.ndarray]:
 
 def read_events(path: str | Path) -> list[dict]:
     """The events of the bag's first maneuver, as the headless run's event dicts."""
-    from agility_sim.maneuvers.runner import EVENT_NAMES
-
-    from agility_metrics.bag import open_bag
+    from agility_metrics.bag.reader import open_bag
 
     runs = read_run(open_bag(path))
-    return [{"time_s": float(e.time_s), "step": int(e.step), "phase": e.phase,
-             "event": EVENT_NAMES[int(e.event)] if int(e.event) < len(EVENT_NAMES)
-             else str(e.event), "reason": e.reason}
-            for e in (runs[0].events if runs else [])]
+    return event_dicts(runs[0].events if runs else [])
 
 
 def _stamp(store, t_ns: int):

@@ -7,7 +7,7 @@ settings (what is flown per table), matrix (run specifications), headless / driv
 and recording), records (runs on disk, their bags through agility_metrics.bag), measure /
 pointrows (each run's metrics), reduce / results (reading runs back, in the thesis's
 units), fit / layout / correlate (slopes and eq. 14), compare / causes (slopes by sign and
-magnitude; why a slope is far off), tables / charts / summary / report / report_md / differences (outputs). No module
-imports ROS: a graph run's flyer is given to the driver by the graph layer
-(agility_graph.study_run).
+magnitude; why a slope is far off), tables / charts / summary / report / report_md /
+differences (outputs). No module imports ROS: a graph run's flyer is given to the driver by
+the graph layer (agility_graph.study_run).
 """

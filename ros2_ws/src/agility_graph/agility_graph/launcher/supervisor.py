@@ -1,73 +1,73 @@
-"""The project's launcher: starts the graph as separate processes from the installed
-executables (``install/<pkg>/lib/<pkg>/<exe>``, what ``ros2 run`` runs), waits for
-discovery, releases the card's maneuvers one at a time, collects the live metrics, and
-shuts every process down in order (producers first, so the recorder gets everything, then
-the recorder), also on Ctrl-C and when a node crashes.
+"""The process supervisor: starts one graph run's nodes as processes, each bound to the
+launcher's life, runs the launcher's own node (the go/ready handshake, the events and
+metrics it collects, the foreign-node watch), and stops everything in order.
 
-Discovery: every node gets, as parameters, how many peers each of its publishers and
-subscriptions must match (computed here from the graph's composition, :data:`TOPOLOGY`).
-A node that has matched them reports ready on the latched ``/agility/ready``; once all are
-ready the launcher publishes maneuver *i* on the latched ``/agility/go``. It releases the next
-maneuver once the metric nodes have published the previous one's AgilityMetricArray; a
-respawned metric node must be ready again first (it resumes with the next maneuver).
+Lifecycle: every node runs in its own session (a terminal's Ctrl-C goes to the launcher,
+which stops the producers first and the recorder last), but the kernel sends it SIGTERM
+when the launcher dies, whatever killed it (PR_SET_PDEATHSIG), and each node also watches
+that its parent is still the launcher (:mod:`agility_graph.graph_node`). A node stops in
+order on SIGTERM: the recorder closes its bag. SIGTERM to the launcher itself is an
+orderly stop, as Ctrl-C is.
 
-Children inherit the environment, hence ROS_DOMAIN_ID and ROS_AUTOMATIC_DISCOVERY_RANGE:
-concurrent graphs need distinct domains.
+Isolation: the run leases a ROS domain of its own (:mod:`agility_graph.launcher.domains`)
+and every node gets it, with discovery on this host only. A node in that domain that is
+not the run's (another name, the same name twice, or a ready report from a process that is
+not one of the run's) makes the result not ok.
 """
 
 from __future__ import annotations
 
-import datetime
+import ctypes
+import functools
 import json
 import os
 import signal
 import subprocess
 import sys
-import tempfile
 import time
-from collections.abc import Callable, Sequence
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
 
 import yaml
-from agility_metrics.metrics.registry import NODE_FAMILIES
-from agility_sim.card import CardEntry, encode_entry
 from agility_sim.events import EventKind, is_closing
 
-from agility_graph.qos import (
-    CLOCK,
-    COMMAND,
-    EVENT,
-    GO,
-    METRIC,
-    METRICS,
-    PATH,
-    POSE,
-    READY,
-    RECORDED,
-    RUN_INFO,
-    STATE,
-)
+from agility_graph.launcher.domains import DomainLease, child_environment, lease
+from agility_graph.launcher.topology import LAUNCHER, NodeSpec, expected_counts
+from agility_graph.qos import CLOCK, EVENT, GO, METRICS, READY
 
-METRIC_FAMILIES = NODE_FAMILIES  #: the metric registry's node families
-#: real-time mode: scheduling of flight_dynamics and maneuver_script (SCHED_FIFO where the
-#: process may, else this niceness)
-REALTIME_FIFO_PRIORITY = 10
-REALTIME_NICENESS = -10
-LAUNCHER = "agility_launcher"
+FOREIGN_CHECK_S = 0.5  #: how often the launcher looks for nodes that are not the run's
+PROBE_S = 0.5  #: how long it listens in a new private domain before using it
+_PR_SET_PDEATHSIG = 1
 
-#: (package, executable) -> (published topics, subscribed topics); ``*`` = every recorded one
-TOPOLOGY: dict[tuple[str, str], tuple[tuple[str, ...], tuple[str, ...]]] = {
-    ("agility_graph", "flight_dynamics"): (
-        (STATE.name, CLOCK.name, POSE.name, PATH.name, RUN_INFO.name),
-        (COMMAND.name, EVENT.name)),
-    ("agility_graph", "maneuver_script"): ((COMMAND.name, EVENT.name), (STATE.name,)),
-    ("agility_graph", "metric"): ((METRIC.name, METRICS.name),
-                                  (STATE.name, EVENT.name, RUN_INFO.name)),
-    ("agility_graph", "recorder"): ((), ("*",)),
-    ("agility_graph", "player"): (("*",), ()),
-}
-LAUNCHER_SUBS = (EVENT.name, METRICS.name)
+
+class Terminated(KeyboardInterrupt):
+    """SIGTERM reached the launcher: stop the graph in order, as on Ctrl-C."""
+
+
+def _terminate(signum, frame) -> None:
+    raise Terminated()
+
+
+def _on_sigterm(handler):
+    """Install ``handler`` for SIGTERM (main thread only); the previous one."""
+    try:
+        return signal.signal(signal.SIGTERM, handler)
+    except (ValueError, TypeError):  # not the main thread, or no handler to restore
+        return None
+
+
+def _bind_to_parent(parent_pid: int) -> None:
+    """In the child, before exec: SIGTERM when the launcher dies (kept across exec), and
+    exit at once if it is already gone."""
+    try:
+        libc = ctypes.CDLL(None, use_errno=True)
+        libc.prctl(_PR_SET_PDEATHSIG, signal.SIGTERM, 0, 0, 0)
+    except (OSError, AttributeError):
+        pass
+    if os.getppid() != parent_pid:
+        os._exit(1)
+
 
 #: Fast DDS profile for the graph's processes: reliable writers send a heartbeat every
 #: 50 ms (default 3 s), so acknowledgements are prompt: a node's flush at shutdown and the
@@ -102,26 +102,6 @@ class LaunchError(Exception):
 
 
 @dataclass
-class NodeSpec:
-    """One node process: executable, parameters, topics (for the discovery counts)."""
-
-    name: str
-    package: str
-    executable: str
-    params: dict
-    pubs: tuple[str, ...] = ()
-    subs: tuple[str, ...] = ()
-    respawn: bool = False
-
-    @classmethod
-    def of(cls, package: str, exe: str, params: dict | None = None, name: str | None = None,
-           pubs: Sequence[str] | None = None, respawn: bool = False) -> NodeSpec:
-        p, s = TOPOLOGY[(package, exe)]
-        return cls(name or exe, package, exe, dict(params or {}),
-                   tuple(pubs) if pubs is not None else p, s, respawn)
-
-
-@dataclass
 class Proc:
     spec: NodeSpec
     popen: subprocess.Popen
@@ -143,10 +123,13 @@ class GraphResult:
     missing: list[str] = field(default_factory=list)
     interrupted: bool = False
     returncodes: dict[str, int | None] = field(default_factory=dict)
+    domain_id: int | None = None  #: the ROS domain the run used
+    foreign: list[str] = field(default_factory=list)  #: nodes seen that were not the run's
+    signal: int = 0  #: the signal that interrupted the run (SIGINT, SIGTERM), 0 = none
 
     @property
     def ok(self) -> bool:
-        return not (self.crashes or self.missing or self.interrupted)
+        return not (self.crashes or self.missing or self.interrupted or self.foreign)
 
     def metrics(self, i: int) -> dict[str, object]:
         """Every live AgilityMetric of maneuver ``i``, by name (all metric nodes merged)."""
@@ -160,42 +143,6 @@ class GraphResult:
         return any(int(e.event) == EventKind.END for e in self.events.get(i, []))
 
 
-def _expected(specs: Sequence[NodeSpec]) -> None:
-    """Fill each node's expected_subscribers / expected_publishers parameters."""
-    every = tuple(t.name for t in RECORDED)
-
-    def expand(topics):
-        return tuple(t for x in topics for t in (every if x == "*" else (x,)))
-
-    pubs = {s.name: expand(s.pubs) for s in specs}
-    subs = {s.name: expand(s.subs) for s in specs}
-    subs[LAUNCHER] = LAUNCHER_SUBS
-    for s in specs:
-        es = [f"{t}={sum(t in v for k, v in subs.items() if k != s.name)}"
-              for t in pubs[s.name]]
-        ep = [f"{t}={sum(t in v for k, v in pubs.items() if k != s.name)}" for t in subs[s.name]]
-        s.params["expected_subscribers"] = [e for e in es if not e.endswith("=0")] or [""]
-        s.params["expected_publishers"] = [e for e in ep if not e.endswith("=0")] or [""]
-        s.params["wait_for_go"] = True
-
-
-def software_version() -> str:
-    """agility version, plus the git commit when run from a checkout."""
-    from agility_metrics import __version__
-
-    v = f"agility {__version__}"
-    root = os.environ.get("AGILITY_ROOT")
-    if root:
-        try:
-            sha = subprocess.run(["git", "-C", root, "rev-parse", "--short", "HEAD"],
-                                 capture_output=True, text=True, timeout=5).stdout.strip()
-            if sha:
-                v += f" (git {sha})"
-        except (OSError, subprocess.SubprocessError):
-            pass
-    return v
-
-
 class Graph:
     """Start, supervise and stop one graph run (see the module docstring)."""
 
@@ -204,7 +151,7 @@ class Graph:
                  on_event: Callable[[object], None] | None = None,
                  on_metrics: Callable[[object], None] | None = None,
                  discovery_timeout_s: float = 90.0, collect_timeout_s: float = 120.0,
-                 stall_timeout_s: float = 180.0) -> None:
+                 stall_timeout_s: float = 180.0, domain_id: int | None = None) -> None:
         self.specs = specs
         self.n = n_maneuvers
         self.log_dir = Path(log_dir)
@@ -221,13 +168,18 @@ class Graph:
         self.result = GraphResult(bag, self.log_dir, n_maneuvers)
         self.responsible: dict[int, set[str]] = {}
         self.stopping = False
-        _expected(specs)
+        self.domain_id = domain_id  #: the user's domain (None: a private one is chosen)
+        self.lease: DomainLease | None = None
+        self.released = False  #: the first maneuver was released (go published)
+        self._old_pids: dict[str, set[int]] = {}  #: node -> pids of its earlier processes
+        expected_counts(specs)
 
     # -- processes -------------------------------------------------------------------------
     def _start(self, spec: NodeSpec, restarts: int = 0) -> Proc:
         self.log_dir.mkdir(parents=True, exist_ok=True)
         params = self.log_dir / f"{spec.name}.params.yaml"
-        params.write_text(yaml.safe_dump({f"/{spec.name}": {"ros__parameters": spec.params}}))
+        values = {**spec.params, "launcher_pid": os.getpid()}
+        params.write_text(yaml.safe_dump({f"/{spec.name}": {"ros__parameters": values}}))
         log = self.log_dir / f"{spec.name}.log"
         cmd = [str(executable(spec.package, spec.executable)), "--ros-args",
                "-r", f"__node:={spec.name}", "--params-file", str(params)]
@@ -235,10 +187,15 @@ class Graph:
         if not profile.exists():
             profile.write_text(FASTDDS_PROFILE)
         env = dict(os.environ, PYTHONUNBUFFERED="1", RCUTILS_COLORIZED_OUTPUT="0",
-                   FASTRTPS_DEFAULT_PROFILES_FILE=str(profile))
+                   FASTRTPS_DEFAULT_PROFILES_FILE=str(profile),
+                   **child_environment(self.lease.domain_id))
+        # own session (a terminal's Ctrl-C reaches the launcher only, which stops the nodes
+        # in order), but bound to the launcher's life: see _bind_to_parent
         with log.open("a") as f:
             popen = subprocess.Popen(cmd, stdout=f, stderr=subprocess.STDOUT, env=env,
-                                     stdin=subprocess.DEVNULL, start_new_session=True)
+                                     stdin=subprocess.DEVNULL, start_new_session=True,
+                                     preexec_fn=functools.partial(_bind_to_parent,
+                                                                  os.getpid()))
         proc = Proc(spec, popen, log, time.monotonic(), restarts)
         self.procs[spec.name] = proc
         return proc
@@ -270,6 +227,7 @@ class Graph:
                 self._say(f"agility: {what}; restarting it")
                 self.result.crashes.append(f"{what} (restarted)")
                 self.ready.pop(name, None)
+                self._old_pids.setdefault(name, set()).add(proc.popen.pid)
                 self._start(proc.spec, proc.restarts + 1)
                 continue
             self.result.crashes.append(f"{what}{': ' + tail if tail else ''}")
@@ -286,7 +244,8 @@ class Graph:
 
         self.UInt32 = UInt32
         self.context = Context()
-        rclpy.init(context=self.context, signal_handler_options=SignalHandlerOptions.NO)
+        rclpy.init(context=self.context, signal_handler_options=SignalHandlerOptions.NO,
+                   domain_id=self.lease.domain_id)
         self.node = rclpy.create_node(LAUNCHER, context=self.context,
                                       start_parameter_services=False)
         self.go_pub = self.node.create_publisher(UInt32, GO.name, GO.qos)
@@ -305,6 +264,7 @@ class Graph:
 
         self.executor = SingleThreadedExecutor(context=self.context)
         self.executor.add_node(self.node)
+        self.node.create_timer(FOREIGN_CHECK_S, self._check_foreign)
 
     def _close_ros(self) -> None:
         import rclpy
@@ -328,7 +288,39 @@ class Graph:
 
     def _on_ready(self, msg) -> None:
         d = json.loads(msg.data)
-        self.ready[str(d["node"])] = int(d["pid"])
+        name, pid = str(d.get("node")), int(d.get("pid", -1))
+        proc = self.procs.get(name)
+        if proc is None or proc.popen.pid != pid and pid not in self._old_pids.get(name, ()):
+            self._foreign(f"{name} (pid {pid}, ready on /agility/ready)")
+            return
+        self.ready[name] = pid
+
+    # -- isolation -------------------------------------------------------------------------
+    def _peers(self) -> list[str]:
+        """Nodes in the domain that are not this run's (names not ours, or ours twice)."""
+        ours = {s.name for s in self.specs} | {LAUNCHER}
+        names = [n for n, _ in self.node.get_node_names_and_namespaces()]
+        out = sorted({n for n in names if n not in ours})
+        out += sorted({n for n in names if n in ours and names.count(n) > 1
+                       and n not in self._old_pids})  # a respawned node's old self may linger
+        return out
+
+    def _foreign(self, what: str) -> None:
+        if what not in self.result.foreign:
+            self.result.foreign.append(what)
+            self._say(f"agility: a ROS node that is not this run's is in domain "
+                      f"{self.lease.domain_id}: {what}; this run's results are not trusted")
+
+    def _check_foreign(self) -> None:
+        for n in self._peers():
+            self._foreign(n)
+
+    def _probe(self, wait_s: float = PROBE_S) -> list[str]:
+        """Listen before starting anything: the nodes already in the domain."""
+        deadline = time.monotonic() + wait_s
+        while time.monotonic() < deadline:
+            self.executor.spin_once(timeout_sec=0.05)
+        return [n for n, _ in self.node.get_node_names_and_namespaces() if n != LAUNCHER]
 
     def _on_event(self, msg) -> None:
         self.progress = time.monotonic()
@@ -351,23 +343,47 @@ class Graph:
             sys.stderr.flush()
 
     # -- the run ---------------------------------------------------------------------------
+    def _open_domain(self) -> None:
+        """Lease a domain and open the launcher's node in it: a private one that is empty
+        (the user's, as it is, with ``domain_id``)."""
+        busy: set[int] = set()
+        while True:
+            try:
+                self.lease = lease(self.domain_id, busy)
+            except RuntimeError as exc:
+                raise LaunchError(str(exc)) from None
+            self._open_ros()
+            others = self._probe() if self.lease.chosen else []
+            if not others:
+                break
+            busy.add(self.lease.domain_id)  # another graph lives there: take the next one
+            self._close_ros()
+            self.lease.release()
+        self.result.domain_id = self.lease.domain_id
+
     def run(self) -> GraphResult:
         """Fly the card (or replay the bag): the whole supervised run."""
-        self._open_ros()
+        self._open_domain()
+        previous = _on_sigterm(_terminate)
         try:
             for spec in self.specs:
                 self._start(spec)
             self._loop()
-        except KeyboardInterrupt:
+        except KeyboardInterrupt as exc:
             self.result.interrupted = True
+            self.result.signal = signal.SIGTERM if isinstance(exc, Terminated) \
+                else signal.SIGINT
             self._say("agility: interrupted; stopping the graph (the bag keeps what was "
                       "recorded)")
         finally:
             self.stopping = True
+            _on_sigterm(signal.SIG_IGN)  # the stop is under way: let it finish
             try:
                 self.shutdown()
             finally:
                 self._close_ros()
+                self.lease.release()
+                _on_sigterm(previous)
         return self.result
 
     def _spin(self) -> None:
@@ -394,6 +410,7 @@ class Graph:
                     return
             self.responsible[i] = set(metric_nodes)
             self.go_pub.publish(self.UInt32(data=i))
+            self.released = True
             self.progress = time.monotonic()
             while not any(is_closing(e) for e in self.result.events.get(i, [])):
                 self._spin()
@@ -432,99 +449,3 @@ class Graph:
                     p.wait()
                     self.result.crashes.append(f"node '{n}' did not stop; killed")
                 self.result.returncodes[n] = p.returncode
-
-
-# ---- building graphs --------------------------------------------------------------------
-def utc_stamp() -> str:
-    return datetime.datetime.now(datetime.UTC).strftime("%Y%m%dT%H%M%SZ")
-
-
-def project_root() -> Path:
-    return Path(os.environ.get("AGILITY_ROOT") or os.getcwd())
-
-
-def default_bag(name: str) -> Path:
-    return project_root() / "bags" / f"{name}-{utc_stamp()}"
-
-
-def _log_dir(bag: Path | None) -> Path:
-    if bag is not None:
-        return bag.parent / f"{bag.name}.log"
-    return Path(tempfile.mkdtemp(prefix="agility-graph-"))
-
-
-def metric_specs(families: Sequence[str], respawn: bool = False,
-                 herbst_period_s: float = 0.1) -> list[NodeSpec]:
-    out = []
-    for f in families:
-        params = {"family": f}
-        if f == "herbst":
-            params["herbst_period_s"] = herbst_period_s
-        out.append(NodeSpec.of("agility_graph", "metric", params, name=f"metric_{f}",
-                               respawn=respawn))
-    return out
-
-
-def card_graph(card: Sequence[CardEntry], aircraft: str, bag: Path | None, dt_s: float = 0.01,
-               realtime: bool = False, families: Sequence[str] = METRIC_FAMILIES,
-               respawn_metrics: bool = False, record: bool = True,
-               extra_fd_params: dict | None = None) -> list[NodeSpec]:
-    """The node specs of a graph that flies ``card``."""
-    entries = [encode_entry(e) for e in card]
-    # in real time the pilot loop gets the CPU first when the two cores are contended
-    nice = ({"fifo_priority": REALTIME_FIFO_PRIORITY, "niceness": REALTIME_NICENESS}
-            if realtime else {})
-    fd = {"aircraft": aircraft, "maneuvers": entries, "dt_s": float(dt_s),
-          "mode": "realtime" if realtime else "lockstep",
-          "software_version": software_version(), **nice, **(extra_fd_params or {})}
-    specs = [NodeSpec.of("agility_graph", "flight_dynamics", fd),
-             NodeSpec.of("agility_graph", "maneuver_script",
-                         {"maneuvers": entries, "dt_s": float(dt_s), **nice})]
-    specs += metric_specs(families, respawn_metrics)
-    if record:
-        specs.append(NodeSpec.of("agility_graph", "recorder", {"bag": str(bag)}))
-    return specs
-
-
-def run_card(card: Sequence[CardEntry], aircraft: str = "f99a", bag: Path | str | None = None,
-             dt_s: float = 0.01, realtime: bool = False,
-             families: Sequence[str] = METRIC_FAMILIES, respawn_metrics: bool = False,
-             record: bool = True, quiet: bool = True, log_dir: Path | None = None,
-             on_event=None, on_metrics=None, graph_hook: Callable[[Graph], None] | None = None,
-             extra_fd_params: dict | None = None) -> GraphResult:
-    """Fly a card through the graph; record it to ``bag`` (a new directory).
-
-    ``aircraft`` is a bundled name or a YAML path (the nodes load it themselves).
-    """
-    bag = Path(bag) if bag is not None else (default_bag(card[0].name) if record else None)
-    if record and bag.exists():
-        raise LaunchError(f"{bag}: exists already; give a new bag directory")
-    if Path(aircraft).suffix:
-        aircraft = str(Path(aircraft).resolve())
-    specs = card_graph(card, aircraft, bag, dt_s, realtime, families, respawn_metrics, record,
-                       extra_fd_params)
-    g = Graph(specs, len(card), log_dir or _log_dir(bag if record else None),
-              bag if record else None, quiet, on_event, on_metrics)
-    if graph_hook:
-        graph_hook(g)
-    return g.run()
-
-
-def replay(bag: Path | str, rate: float = 0.0, recover: bool = False,
-           families: Sequence[str] = METRIC_FAMILIES, n_maneuvers: int | None = None,
-           quiet: bool = True, log_dir: Path | None = None, on_metrics=None) -> GraphResult:
-    """Replay a bag with the player and recompute its metrics with the metric nodes."""
-    from agility_metrics.bag import open_bag, read_run
-
-    bag = Path(bag).resolve()
-    b = open_bag(bag, recover=recover)
-    if n_maneuvers is None:
-        n_maneuvers = sum(1 for r in read_run(b) if r.end_step >= 0)
-    skip = [METRIC.name, METRICS.name]
-    pubs = [t for t in b.topics if t not in skip and t in {x.name for x in RECORDED}]
-    player = NodeSpec.of("agility_graph", "player",
-                         {"bag": str(bag), "rate": float(rate), "recover": bool(recover),
-                          "skip_topics": skip}, pubs=pubs)
-    specs = [player, *metric_specs(families)]
-    g = Graph(specs, n_maneuvers, log_dir or _log_dir(None), None, quiet, None, on_metrics)
-    return g.run()
