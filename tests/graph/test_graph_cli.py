@@ -87,6 +87,8 @@ def test_two_graph_runs_record_identical_bags(graph_json):
     for topic in a.topics:
         if topic == "/agility/run_info":  # compared below, without the software version
             continue
+        if topic == "/rosout":  # the nodes' log lines: wall-clock stamps, paths and pids
+            continue
         ma = [canonical(m) for m in a.decoded(topic)]
         mb = [canonical(m) for m in b.decoded(topic)]
         assert len(ma) == len(mb), topic
@@ -100,4 +102,5 @@ def test_two_graph_runs_record_identical_bags(graph_json):
     ia.pop("software_version"), ib.pop("software_version")  # a commit may land in between
     assert ia == ib
     ta = [m.log_time_ns for m in a.of("/agility/state")]
-    assert ta == sorted(ta)  # receive times, the only wall-clock field per message
+    assert ta == sorted(ta)  # log times are the states' sim times
+    assert ta == [m.log_time_ns for m in b.of("/agility/state")]
