@@ -6,7 +6,8 @@ import importlib
 import pkgutil
 import sys
 
-from agility_graph.cli.common import OneLineParser, flush_stdout, run_guarded
+from agility_graph.cli.common import OneLineParser, fail, flush_stdout, run_guarded
+from agility_graph.launcher.domains import DomainError, check_environment
 
 DESCRIPTION = """agility: a workbench for fighter-aircraft agility metrics (Fox, AFIT 1991).
 
@@ -27,24 +28,18 @@ def build_parser() -> OneLineParser:
     return parser
 
 
-#: the largest ROS 2 domain id (rmw_dds_common: 232 on every DDS)
-MAX_DOMAIN_ID = 232
-
-
 def _starts_a_graph(args) -> bool:
     return args.command in ("fly", "demo", "study", "replay") and not getattr(
         args, "headless", False)
 
 
 def _check_domain_env(args) -> int:
-    """An inherited ROS_DOMAIN_ID the DDS layer would refuse is one line, before any node."""
-    import os
-
-    from agility_sim.errors import InputRangeError
-
-    text = os.environ.get("ROS_DOMAIN_ID", "").strip()
-    if text and not (text.isdigit() and int(text) <= MAX_DOMAIN_ID):
-        raise InputRangeError("ROS_DOMAIN_ID", text, f"an integer 0..{MAX_DOMAIN_ID}")
+    """An inherited ROS_DOMAIN_ID the DDS layer would refuse is one line, before any node
+    (the launcher's own rule, ``domains.check_environment``)."""
+    try:
+        check_environment()
+    except DomainError as exc:
+        fail(str(exc))
     return 0
 
 
