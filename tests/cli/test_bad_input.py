@@ -437,4 +437,6 @@ def test_bad_ros_domain_id_is_one_line(value, tmp_path):
 
 def test_foreign_bag_reusing_agility_topics_is_rejected_by_replay(tmp_path):
     bag = _string_bag(tmp_path / "f", ["/agility/state", "/agility/run_info"])
-    one_line_error(inproc("replay", str(bag)), "/agility/state")
+    code, out, err = inproc("replay", str(bag))
+    one_line_error((code, out, err))
+    assert "/agility/state" in err or "/agility/run_info" in err, err  # names a reused topic

@@ -11,6 +11,7 @@ from __future__ import annotations
 import json
 import math
 import pathlib
+import re
 import subprocess
 
 import numpy as np
@@ -200,7 +201,9 @@ def test_fly_json_has_metrics():
     assert m["energy_agility_m_s"]["value"] < 0  # the M 0.2728 turn gains energy
     assert "pathological" in m["a_lat_per_m2_s2"]["reason"]
     text = _run("fly", "loaded_roll", "--headless")
-    assert "torsional_agility_rad_s2" in text.stdout and "deg/s^2" in text.stdout
+    # the readable table: a display name with its unit, never the SI key
+    assert re.search(r"torsional agility TA +[-\d.,]+ deg/s\^2", text.stdout), text.stdout
+    assert "torsional_agility_rad_s2" not in text.stdout
 
 
 def test_point_json_has_the_metric_keys():

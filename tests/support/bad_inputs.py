@@ -504,8 +504,8 @@ def check_bag(bag: tuple[bytes, str]) -> Outcome:
             return first
 
         def replay_reader():
+            from agility_metrics.bag import open_bag, read_run
             from agility_metrics.bag.errors import TruncatedBagError
-            from agility_metrics.bag.reader import open_bag, read_run
 
             try:
                 bagc = open_bag(p)
