@@ -143,13 +143,17 @@ def kalviste_map_charts(ac: Aircraft, out: Path, grid: CombatCycleGrid) -> list[
     return paths
 
 
+def _mach_picks(grid: CombatCycleGrid) -> np.ndarray:
+    """Up to six entry-Mach indices spread evenly over the grid, one line each on a chart."""
+    return np.unique(np.linspace(0, grid.machs.size - 1, min(6, grid.machs.size)).astype(int))
+
+
 def v_over_vc_heading_chart(ac: Aircraft, out: Path, grid: CombatCycleGrid,
                             alt_index: int) -> Path:
     """V/V_c against heading change through the turn (the Fig. 6 format), one altitude."""
     fig, (ax,) = figure()
     rows = []
-    picks = np.unique(np.linspace(0, grid.machs.size - 1, min(6, grid.machs.size)).astype(int))
-    for j in picks:
+    for j in _mach_picks(grid):
         curve = grid.curves.get((alt_index, int(j)))
         if curve is None:
             continue
@@ -191,8 +195,7 @@ def dt_heading_chart(ac: Aircraft, out: Path, grid: CombatCycleGrid, alt_index: 
     a line per entry Mach."""
     fig, (ax,) = figure()
     rows = []
-    picks = np.unique(np.linspace(0, grid.machs.size - 1, min(6, grid.machs.size)).astype(int))
-    for j in picks:
+    for j in _mach_picks(grid):
         curve = grid.dt_curves.get((alt_index, int(j)))
         if curve is None:
             continue
