@@ -7,7 +7,6 @@ import pkgutil
 import sys
 
 from agility_graph.cli.common import OneLineParser, fail, flush_stdout, run_guarded
-from agility_graph.launcher.domains import DomainError, check_environment
 
 DESCRIPTION = """agility: a workbench for fighter-aircraft agility metrics (Fox, AFIT 1991).
 
@@ -35,7 +34,10 @@ def _starts_a_graph(args) -> bool:
 
 def _check_domain_env(args) -> int:
     """An inherited ROS_DOMAIN_ID the DDS layer would refuse is one line, before any node
-    (the launcher's own rule, ``domains.check_environment``)."""
+    (the launcher's own rule, ``domains.check_environment``). Imported here: the launcher
+    package loads rclpy, which commands that start no graph do not need."""
+    from agility_graph.launcher.domains import DomainError, check_environment
+
     try:
         check_environment()
     except DomainError as exc:
