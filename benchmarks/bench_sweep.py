@@ -7,6 +7,9 @@ Measures, in one run on this machine:
   processes: designs/s, and the scaling 2 workers / 1 worker (ideal 2x on two idle cores);
 * the serial run of one partition of the same designs in this process, just before each
   cluster run, the anchor the cluster's rate is scaled by (cluster over serial designs/s);
+* ``--sobol`` base samples of a Sobol design over C_Lmax and n_max (the combat cycle and
+  the point metrics; every design its own pair of scales), flown serially: designs/s,
+  against the same design over thrust and wing area (the core's own per-aircraft scales);
 * the thesis's study as a sweep (the bundled ``thesis`` spec: 29 designs, each trajectory
   flown for the variations of its tables) on 2 workers against the current headless
   ``study`` matrix (121 runs, records only, 2 jobs): wall times and their ratio.
@@ -15,7 +18,7 @@ A benchmark, not a test: ratios, no asserted times; other load on the machine lo
 every number (each line says the load average when it was measured).
 
 Run: ``tools/env.sh python benchmarks/bench_sweep.py [--designs N] [--batch N]
-[--skip-study]``.
+[--sobol N] [--skip-study]``.
 """
 
 from __future__ import annotations
@@ -45,6 +48,21 @@ def combat_cycle_spec(designs: int, batch: int):
     }, "bench")
 
 
+def sobol_spec(samples: int, batch: int, names=("cl_max_scale", "n_max_scale")):
+    """A Sobol design over two scale factors (default C_Lmax and n_max: every design its
+    own pair of scales): the combat cycle and the point metrics."""
+    return parse_spec({
+        "name": "bench_sobol_cl_n", "aircraft": ["f99a"],
+        "condition": {"mach": 0.5, "altitude_ft": 10000},
+        "maneuvers": [{"name": "combat_cycle",
+                       "params": {"roll_rate_scale": 10, "g_onset_scale": 10}}],
+        "point_metrics": "all",
+        "parameters": [{"name": n, "range": [0.8, 1.2]} for n in names],
+        "design": {"method": "sobol", "samples": samples, "seed": 1},
+        "run": {"batch_size": batch},
+    }, "bench")
+
+
 def _load() -> str:
     return f"load {os.getloadavg()[0]:.1f}"
 
@@ -69,9 +87,13 @@ def main() -> int:
     ap.add_argument("--designs", type=int, default=10_000, help="0: the study comparison only")
     ap.add_argument("--batch", type=int, default=250, help="designs per task")
     ap.add_argument("--skip-study", action="store_true")
+    ap.add_argument("--sobol", type=int, default=64,
+                    help="Sobol base samples over C_Lmax and n_max, flown serially (0: skip)")
     args = ap.parse_args()
     work = Path(tempfile.mkdtemp(prefix="bench-sweep-"))
     try:
+        if args.sobol > 0:
+            _sobol(args, work)
         if args.designs > 0:
             _designs(args, work)
         if not args.skip_study:
@@ -98,6 +120,20 @@ def _designs(args, work: Path) -> None:
               f"({serial:5.1f} designs/s, {args.batch} designs); {wall:6.1f} s with the "
               f"cluster's start; {_load()}")
     print(f"scaling 1 -> 2 workers: x{rates[2] / rates[1]:4.2f} (ideal x2.00)")
+
+
+def _sobol(args, work: Path) -> None:
+    run_sweep(sobol_spec(2, 8), work / "sobol-warm", progress=False)
+    rate = {}
+    for names in (("thrust_scale", "wing_area_scale"), ("cl_max_scale", "n_max_scale")):
+        res = run_sweep(sobol_spec(args.sobol, args.batch, names), work / names[0],
+                        progress=False)
+        assert not res.failed, res.failed
+        rate[names[0]] = res.rate
+        print(f"Sobol over {' and '.join(names)} ({res.designs} designs, {res.partitions} "
+              f"partition(s), serial in one process): {res.rate:6.1f} designs/s; {_load()}")
+    print(f"C_Lmax/n_max designs / thrust/wing-area designs: "
+          f"x{rate['cl_max_scale'] / rate['thrust_scale']:4.2f} (one batch each: ~x1)")
 
 
 def _study(work: Path) -> None:

@@ -1,5 +1,5 @@
-"""Sweep spec validation, designs, C_Lmax/n_max scaling and the sensitivity analysis
-(no cluster: see test_sweep_dask.py)."""
+"""Sweep spec validation, designs, per-design C_Lmax/n_max scales and the sensitivity
+analysis (no cluster: see test_sweep_dask.py)."""
 
 from __future__ import annotations
 
@@ -13,10 +13,10 @@ import pytest
 import yaml
 from agility_metrics.sweep import analysis
 from agility_metrics.sweep.design import build_designs, design_count, factors_of
-from agility_metrics.sweep.scaling import groups, scaled_aircraft
 from agility_metrics.sweep.spec import EXAMPLE, SpecError, load_spec, parse_spec
 from agility_sim.aircraft import load_aircraft, parse_aircraft
 from agility_sim.maneuvers import build_maneuver, fly
+from agility_sim.state import Design
 from agility_sim.units import LBF_N
 from conftest import AGILITY
 
@@ -132,12 +132,16 @@ def _edited_aircraft(cl_scale: float, n_scale: float):
 
 @pytest.mark.slow
 def test_cl_max_and_n_max_scales_match_an_edited_aircraft_file():
+    """The core's per-design C_Lmax and n_max scales, four designs in one batch, fly as
+    the aircraft file with its C_Lmax row and n_max edited."""
     ac = load_aircraft("f99a")
     scales = [(1.0, 1.0), (0.85, 1.0), (1.0, 0.5), (1.1, 0.6)]
     man = build_maneuver("combat_cycle", {"heading_change_deg": 45.0})
+    cl, nm = (np.array(v) for v in zip(*scales, strict=True))
+    batch = fly(man, ac, mach=np.full(4, 0.5), design=Design(cl_max_scale=cl, n_max_scale=nm))
     peak_g = []
-    for c, n in scales:
-        ours = fly(man, scaled_aircraft(ac, c, n), mach=0.5).single(0)
+    for i, (c, n) in enumerate(scales):
+        ours = batch.single(i)
         want = fly(man, _edited_aircraft(c, n), mach=0.5).single(0)
         assert ours["time_s"].size == want["time_s"].size
         for k in ("load_factor", "true_airspeed_mps", "heading_rad"):
@@ -146,9 +150,22 @@ def test_cl_max_and_n_max_scales_match_an_edited_aircraft_file():
     # less C_Lmax or less n_max: less g in the max-g turn; n_max 0.5 x 10 = 5 holds
     assert peak_g[1] < peak_g[0] and peak_g[2] < peak_g[0]
     assert peak_g[2] == pytest.approx(0.5 * ac.load_factor_max, abs=0.01)
-    got = groups([1.0, 0.9, 1.0, 0.9], [1.0, 1.0, 1.0, 0.8])
-    assert [(k, r.tolist()) for k, r in got] == [((1.0, 1.0), [0, 2]), ((0.9, 1.0), [1]),
-                                                 ((0.9, 0.8), [3])]
+
+
+def test_point_metrics_scales_match_an_edited_aircraft_file():
+    """Per-point C_Lmax and n_max scales of the point metrics, as the edited file."""
+    from agility_metrics.point_metrics import point_metrics
+
+    ac = load_aircraft("f99a")
+    scales = [(1.0, 1.0), (0.85, 1.0), (1.0, 0.5), (1.1, 0.6)]
+    cl, nm = (np.array(v) for v in zip(*scales, strict=True))
+    h, m = np.full(4, 3048.0), np.full(4, 0.6)
+    ours = point_metrics(ac, h, m, cl_max_scale=cl, n_max_scale=nm)
+    for i, (c, n) in enumerate(scales):
+        want = point_metrics(_edited_aircraft(c, n), h[i], m[i])
+        for k, v in want.items():
+            np.testing.assert_allclose(ours[k][i], v, rtol=1e-9, atol=1e-12, err_msg=k)
+    assert ours["mcatee_turn_rate_rad_s"][1] < ours["mcatee_turn_rate_rad_s"][0]
 
 
 def test_weight_scale_is_the_files_weight_times_the_scale():

@@ -99,11 +99,11 @@ def test_design_batch_equals_single_runs(f99a):
     scales = np.array([0.9, 1.0, 1.1])
     man = build_maneuver("loaded_roll")
     design = Design(thrust_scale=scales, wing_area_scale=scales[::-1],
-                    roll_rate_scale=np.array([0.5, 1.0, 1.5]))
+                    roll_rate_scale=np.array([0.5, 1.0, 1.5]),
+                    cl_max_scale=np.array([1.0, 0.8, 1.2]), n_max_scale=np.array([0.5, 1.0, 0.9]))
     batch = fly(man, f99a, mach=np.full(3, 0.4), altitude_ft=np.full(3, 10000.0),
                 design=design)
     assert len(set(int(s) for s in batch.end_step)) > 1
     for i in range(3):
-        one = Design(thrust_scale=float(scales[i]), wing_area_scale=float(scales[::-1][i]),
-                     roll_rate_scale=float(design.roll_rate_scale[i]))
+        one = Design(*(float(np.broadcast_to(v, 3)[i]) for v in design))
         _assert_same(batch, i, fly(man, f99a, mach=0.4, altitude_ft=10000.0, design=one))

@@ -117,7 +117,9 @@ def metric_context(aircraft, maneuver_name: str, history: Mapping[str, np.ndarra
     """The context of a maneuver flown by ``aircraft`` (uses the simulator's model).
 
     The corner speed, T/W and W/S are taken at the entry condition (first sample: altitude,
-    Mach, weight). ``params`` are the maneuver's parameters (defaults: the library's); those
+    Mach, weight). ``params`` are the maneuver's parameters (defaults: the library's; a
+    design's ``cl_max_scale`` and ``n_max_scale`` may be among them, as the corner takes
+    them); those
     that set a tolerance (heading change, capture tolerance, pitch change, ...) go into the
     context. ``overrides`` set context fields directly.
     """
@@ -133,7 +135,8 @@ def metric_context(aircraft, maneuver_name: str, history: Mapping[str, np.ndarra
     w0 = float(np.asarray(history["weight_n"])[0])
     s_scale = float(p.get("wing_area_scale", 1.0))
     t_scale = float(p.get("thrust_scale", 1.0))
-    cm, cv = corner(aircraft, h0, w0, s_scale)
+    cm, cv = corner(aircraft, h0, w0, s_scale, float(p.get("cl_max_scale", 1.0)),
+                    float(p.get("n_max_scale", 1.0)))
     lf = level_forces(aircraft, h0, m0, 1.0, 1.0, weight_n=w0, thrust_scale=t_scale,
                       wing_area_scale=s_scale)
     values: dict[str, float] = {

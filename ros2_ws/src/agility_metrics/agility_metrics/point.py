@@ -55,20 +55,24 @@ def level_forces(ac: Aircraft, altitude_m, mach, load_factor, throttle=1.0, spee
                        em.specific_excess_power_mps(v, along, aero.drag_n, w), dcas)
 
 
-def load_factor_available(ac: Aircraft, altitude_m, mach, weight_n=None, wing_area_scale=1.0):
-    """min(n_max, C_Lmax q S / W) and whether it is lift-limited."""
+def load_factor_available(ac: Aircraft, altitude_m, mach, weight_n=None, wing_area_scale=1.0,
+                          cl_max_scale=1.0, n_max_scale=1.0):
+    """min(n_max, C_Lmax q S / W) and whether it is lift-limited (C_Lmax and n_max times
+    their per-point scales)."""
     w = ac.weight_n if weight_n is None else weight_n
     atm = atmosphere(altitude_m)
     q = 0.5 * atm.density_kgpm3 * (np.asarray(mach, float) * atm.speed_of_sound_mps) ** 2
     n_hi, _, lift = aerodynamics.load_factor_limits(ac, q, mach, w,
-                                                    ac.wing_area_m2 * wing_area_scale)
+                                                    ac.wing_area_m2 * wing_area_scale,
+                                                    cl_max_scale, n_max_scale)
     return n_hi, lift
 
 
-def sustained_load_factor(ac: Aircraft, altitude_m, mach, throttle=1.0, **kw):
+def sustained_load_factor(ac: Aircraft, altitude_m, mach, throttle=1.0, cl_max_scale=1.0,
+                          n_max_scale=1.0, **kw):
     """n_s with P_s(n_s) = 0 in level flight, capped at the available n (1.0 if P_s(1) < 0)."""
     n_hi, _ = load_factor_available(ac, altitude_m, mach, kw.get("weight_n"),
-                                    kw.get("wing_area_scale", 1.0))
+                                    kw.get("wing_area_scale", 1.0), cl_max_scale, n_max_scale)
     lo = np.ones(np.broadcast(np.asarray(altitude_m), np.asarray(mach)).shape)
     hi = np.broadcast_to(n_hi, lo.shape).astype(float)
     ps_hi = level_forces(ac, altitude_m, mach, hi, throttle, **kw).specific_excess_power_mps
@@ -81,15 +85,19 @@ def sustained_load_factor(ac: Aircraft, altitude_m, mach, throttle=1.0, **kw):
     return np.where(capped, n_hi, lo)
 
 
-def corner(ac: Aircraft, altitude_m, weight_n=None, wing_area_scale=1.0):
+def corner(ac: Aircraft, altitude_m, weight_n=None, wing_area_scale=1.0, cl_max_scale=1.0,
+           n_max_scale=1.0):
     """(corner Mach, corner speed [m/s]): where C_Lmax q S / W = n_max (fixed point in M)."""
     w = ac.weight_n if weight_n is None else weight_n
     atm = atmosphere(altitude_m)
     s = ac.wing_area_m2 * wing_area_scale
-    mach = np.full(np.shape(altitude_m), 0.6)
+    n_max = ac.load_factor_max * np.asarray(n_max_scale, dtype=float)
+    cl_scale = np.asarray(cl_max_scale, dtype=float)
+    mach = np.full(np.broadcast_shapes(np.shape(altitude_m), np.shape(w), np.shape(s),
+                                       n_max.shape, cl_scale.shape), 0.6)
     for _ in range(30):
-        clmax = ac.aero_coefficients(mach)[0][1]
-        v = em.corner_speed_mps(ac.load_factor_max, w, atm.density_kgpm3, s, clmax)
+        clmax = ac.aero_coefficients(mach)[0][1] * cl_scale
+        v = em.corner_speed_mps(n_max, w, atm.density_kgpm3, s, clmax)
         mach = v / atm.speed_of_sound_mps
     return mach, v
 
@@ -112,15 +120,18 @@ class PointPerformance(NamedTuple):
     true_airspeed_mps: np.ndarray
 
 
-def point_performance(ac: Aircraft, altitude_m, mach, **kw) -> PointPerformance:
-    """All point-performance numbers at (altitude_m, mach), vectorised."""
+def point_performance(ac: Aircraft, altitude_m, mach, cl_max_scale=1.0, n_max_scale=1.0,
+                      **kw) -> PointPerformance:
+    """All point-performance numbers at (altitude_m, mach), vectorised (``kw``: those of
+    :func:`level_forces`; C_Lmax and n_max times their per-point scales)."""
     w = ac.weight_n if kw.get("weight_n") is None else kw["weight_n"]  # float or per point
+    lim = {"cl_max_scale": cl_max_scale, "n_max_scale": n_max_scale}
     n_hi, _ = load_factor_available(ac, altitude_m, mach, kw.get("weight_n"),
-                                    kw.get("wing_area_scale", 1.0))
+                                    kw.get("wing_area_scale", 1.0), **lim)
     one = level_forces(ac, altitude_m, mach, 1.0, **kw)
     top = level_forces(ac, altitude_m, mach, n_hi, **kw)
-    n_s = sustained_load_factor(ac, altitude_m, mach, **kw)
-    cm, cv = corner(ac, altitude_m, kw.get("weight_n"), kw.get("wing_area_scale", 1.0))
+    n_s = sustained_load_factor(ac, altitude_m, mach, **lim, **kw)
+    cm, cv = corner(ac, altitude_m, kw.get("weight_n"), kw.get("wing_area_scale", 1.0), **lim)
     v = one.true_airspeed_mps
     return PointPerformance(
         corner_mach=cm, corner_speed_mps=cv, load_factor_available=n_hi,

@@ -80,12 +80,12 @@ def _level(ac, h, v, a, n, throttle, w, thrust_scale, wing_area_scale):
 
 def herbst_point(ac: Aircraft, altitude_m, mach, load_factor=None, throttle=1.0,
                  weight_n=None, thrust_scale=1.0, wing_area_scale=1.0,
-                 fuel_flow: bool = False) -> HerbstPoint:
+                 fuel_flow: bool = False, cl_max_scale=1.0, n_max_scale=1.0) -> HerbstPoint:
     """Herbst axial/turn/pitch agility at (h, M) and load factor n (default: available)."""
     h = np.asarray(altitude_m, dtype=float)
     m = np.asarray(mach, dtype=float)
     w0 = ac.weight_n if weight_n is None else weight_n
-    n_av, _ = load_factor_available(ac, h, m, w0, wing_area_scale)
+    n_av, _ = load_factor_available(ac, h, m, w0, wing_area_scale, cl_max_scale, n_max_scale)
     n = n_av if load_factor is None else np.minimum(load_factor, n_av)
     n = np.asarray(n, dtype=float)
     a = atmosphere(h).speed_of_sound_mps
@@ -148,19 +148,21 @@ class TorsionalAgility(NamedTuple):
 def torsional_agility_point(ac: Aircraft, altitude_m, mach, sustained: bool = False,
                             load_factor=None, roll_model: str = "capture_table",
                             weight_n=None, thrust_scale=1.0, wing_area_scale=1.0,
-                            roll_rate_scale=1.0) -> TorsionalAgility:
+                            roll_rate_scale=1.0, cl_max_scale=1.0,
+                            n_max_scale=1.0) -> TorsionalAgility:
     """Eidetics TA at (h, M): instantaneous (available n, ITR) or sustained (n_s, STR).
 
     With ``load_factor`` the turn is at that n (capped at the available one) instead.
     """
     h = np.asarray(altitude_m, dtype=float)
     m = np.asarray(mach, dtype=float)
-    n_av, _ = load_factor_available(ac, h, m, weight_n, wing_area_scale)
+    lim = {"cl_max_scale": cl_max_scale, "n_max_scale": n_max_scale}
+    n_av, _ = load_factor_available(ac, h, m, weight_n, wing_area_scale, **lim)
     if load_factor is not None:
         n = np.minimum(np.asarray(load_factor, dtype=float), n_av)
     elif sustained:
         n = sustained_load_factor(ac, h, m, weight_n=weight_n, thrust_scale=thrust_scale,
-                                  wing_area_scale=wing_area_scale)
+                                  wing_area_scale=wing_area_scale, **lim)
     else:
         n = n_av
     v = m * atmosphere(h).speed_of_sound_mps
@@ -229,18 +231,23 @@ def axial_agility_point(ac: Aircraft, altitude_m, mach, load_factor=1.0,
 
 # ---- everything at a point --------------------------------------------------------------
 def point_metrics(ac: Aircraft, altitude_m, mach, weight_n=None, thrust_scale=1.0,
-                  wing_area_scale=1.0) -> dict[str, np.ndarray]:
+                  wing_area_scale=1.0, cl_max_scale=1.0, n_max_scale=1.0,
+                  roll_rate_limit_scale=1.0) -> dict[str, np.ndarray]:
     """The model-based metrics of ``agility point`` (unit-suffixed keys; SI except the
-    McAtee rates, which are in KCAS/s as their names say)."""
+    McAtee rates, which are in KCAS/s as their names say). The scales may be per point:
+    C_Lmax and n_max as the core's Design; ``roll_rate_limit_scale`` scales the roll-rate
+    limit, so the ``rate_limit`` roll model's times (not the roll-capture table's)."""
     kw = {"weight_n": weight_n, "thrust_scale": thrust_scale, "wing_area_scale": wing_area_scale}
-    hb = herbst_point(ac, altitude_m, mach, **kw)
-    ta = torsional_agility_point(ac, altitude_m, mach, **kw)
-    ts = torsional_agility_point(ac, altitude_m, mach, sustained=True, **kw)
-    tr = torsional_agility_point(ac, altitude_m, mach, roll_model="rate_limit", **kw)
+    lim = {"cl_max_scale": cl_max_scale, "n_max_scale": n_max_scale}
+    hb = herbst_point(ac, altitude_m, mach, **kw, **lim)
+    ta = torsional_agility_point(ac, altitude_m, mach, **kw, **lim)
+    ts = torsional_agility_point(ac, altitude_m, mach, sustained=True, **kw, **lim)
+    tr = torsional_agility_point(ac, altitude_m, mach, roll_model="rate_limit",
+                                 roll_rate_scale=roll_rate_limit_scale, **kw, **lim)
     aa = axial_agility_point(ac, altitude_m, mach, **kw)
     aa3 = axial_agility_point(ac, altitude_m, mach, transition="eq3", **kw)
-    pp = point_performance(ac, altitude_m, mach, **{k: v for k, v in kw.items()
-                                                     if v is not None})
+    pp = point_performance(ac, altitude_m, mach, **lim, **{k: v for k, v in kw.items()
+                                                            if v is not None})
     return {
         "herbst_axial_mps3": hb.axial_mps3,
         "herbst_turn_rad_s2": hb.turn_rad_s2,

@@ -45,12 +45,14 @@ class AeroState(NamedTuple):
     table_clamped: np.ndarray
 
 
-def limits_from_lift(ac: Aircraft, lift_load_factor):
+def limits_from_lift(ac: Aircraft, lift_load_factor, n_max_scale=1.0):
     """Available (max, min) load factor and whether the max is lift-limited, from the
-    lift-limited load factor C_Lmax q S / W: min(n_max, it) and max(n_min, -it)."""
-    n_max = np.minimum(ac.load_factor_max, lift_load_factor)
+    lift-limited load factor C_Lmax q S / W: min(n_max, it) and max(n_min, -it), n_max
+    the aircraft's times ``n_max_scale`` (per point; n_min is not scaled)."""
+    n_struct = ac.load_factor_max * np.asarray(n_max_scale, dtype=float)
+    n_max = np.minimum(n_struct, lift_load_factor)
     n_min = np.maximum(ac.load_factor_min, -lift_load_factor)
-    return n_max, n_min, lift_load_factor < ac.load_factor_max
+    return n_max, n_min, lift_load_factor < n_struct
 
 
 @inline
@@ -138,12 +140,15 @@ def state_limits(ac: Aircraft, lift_load_factor, thrust_n, weight_n, cla_qs_n,
     return out[0].reshape(shape), out[1].reshape(shape), out[2].reshape(shape) != 0.0
 
 
-def load_factor_limits(ac: Aircraft, dynamic_pressure_pa, mach, weight_n, wing_area_m2):
+def load_factor_limits(ac: Aircraft, dynamic_pressure_pa, mach, weight_n, wing_area_m2,
+                       cl_max_scale=1.0, n_max_scale=1.0):
     """The energy-maneuverability available load factor n_i = min(n_max, C_Lmax q S / W)
     (and its negative counterpart) and whether each is lift-limited: thrust's normal
-    component left out, as in the thesis's point metrics (agility_metrics.point)."""
-    clmax = ac.aero.fields(mach)[0][1]
-    return limits_from_lift(ac, clmax * dynamic_pressure_pa * wing_area_m2 / weight_n)
+    component left out, as in the thesis's point metrics (agility_metrics.point). C_Lmax
+    and n_max are the aircraft's times the (per-point) scales, as the core's Design."""
+    clmax = ac.aero.fields(mach)[0][1] * np.asarray(cl_max_scale, dtype=float)
+    return limits_from_lift(ac, clmax * dynamic_pressure_pa * wing_area_m2 / weight_n,
+                            n_max_scale)
 
 
 @kernel

@@ -24,7 +24,8 @@ AERO, THRUST, ROLL, CONSTANTS, POLAR = range(5)
 N_MAX, N_MIN, MACH_MAX, TSFC_MAX, TSFC_MIL, G_ONSET_MAX, SPOOL_TIME, SPEEDBRAKE_TIME, \
     NORMAL_FORCE = range(9)
 # rows of a packed design (Simulation): per aircraft
-THRUST_SCALE, WING_AREA, ROLL_RATE_SCALE, G_ONSET_SCALE, SPOOL_TIME_SCALE = range(5)
+THRUST_SCALE, WING_AREA, ROLL_RATE_SCALE, G_ONSET_SCALE, SPOOL_TIME_SCALE, CL_MAX_SCALE, \
+    N_MAX_SCALE = range(7)
 
 
 def model_data(ac: Aircraft) -> np.ndarray:
@@ -59,17 +60,19 @@ def aero_at(model, mach):
 
 @kernel
 def air_at(model, altitude_m, v_mps, throttle, weight_n, thrust_scale, wing_area_m2,
-           need_min):
+           need_min, cl_max_scale, n_max_scale):
     """(rho, speed of sound, Mach, (C_L_alpha, C_Lmax, C_D0, K, C_D,SB), thrust, fuel flow,
     clamped, (n_max, n_min, lift-limited)) at a state: the available N_z from
-    aerodynamics.state_limits_at with q S = 0.5 rho V V S."""
+    aerodynamics.state_limits_at with q S = 0.5 rho V V S, the model's C_Lmax and n_max
+    times the design's scales (a scale of 1 changes no bit)."""
     rho, sos = density_and_speed_of_sound_at(altitude_m)
     mach = v_mps / sos
-    cla, clmax, cd0, k, cdsb, c_aero = aero_at(model, mach)
+    cla, clmax0, cd0, k, cdsb, c_aero = aero_at(model, mach)
+    clmax = clmax0 * cl_max_scale
     t, fuel, c_prop = thrust_at(model, int(model[THRUST]), constant(model, TSFC_MIL),
                                 constant(model, TSFC_MAX), altitude_m, mach, throttle,
                                 thrust_scale)
     qs = 0.5 * rho * v_mps * v_mps * wing_area_m2
-    limits = state_limits_at(constant(model, N_MAX), constant(model, N_MIN),
+    limits = state_limits_at(constant(model, N_MAX) * n_max_scale, constant(model, N_MIN),
                              clmax * qs / weight_n, t, weight_n, cla * qs, need_min)
     return rho, sos, mach, (cla, clmax, cd0, k, cdsb), t, fuel, c_aero or c_prop, limits

@@ -34,9 +34,11 @@ from agility_sim.eom import rates_at
 from agility_sim.errors import InputRangeError
 from agility_sim.jit import kernel, parallel_kernel
 from agility_sim.model import (
+    CL_MAX_SCALE,
     G_ONSET_MAX,
     G_ONSET_SCALE,
     MACH_MAX,
+    N_MAX_SCALE,
     NORMAL_FORCE,
     POLAR,
     ROLL,
@@ -112,17 +114,17 @@ class Outputs(NamedTuple):
 
 # ---- the compiled step and outputs -------------------------------------------------------
 # A packed state is a (16, N) float array, one row per SimState field (step and flags as
-# exact floats); packed commands (7, N) in Commands order; a packed design (5, N), rows
-# agility_sim.model.THRUST_SCALE .. SPOOL_TIME_SCALE (the wing area in m^2).
+# exact floats); packed commands (7, N) in Commands order; a packed design (7, N), rows
+# agility_sim.model.THRUST_SCALE .. N_MAX_SCALE (the wing area in m^2).
 (_T, _STEP, _V, _GAMMA, _PSI, _NORTH, _EAST, _H, _W, _BANK, _N, _THROTTLE, _SPEEDBRAKE,
  _ROLL_RATE, _N_RATE, _FLAGS) = range(16)
 
 
 @kernel
-def _stage(model, tscale, area, v, gam, psi, h, w, n, thr, sb, cmu, smu):
+def _stage(model, tscale, area, clscale, nscale, v, gam, psi, h, w, n, thr, sb, cmu, smu):
     """One RK4 stage: atmosphere -> propulsion -> aerodynamics -> equations of motion, the
     load factor held within the available one at this stage. (7 rates, clamped)."""
-    air = air_at(model, h, v, thr, w, tscale, area, n < 0.0)
+    air = air_at(model, h, v, thr, w, tscale, area, n < 0.0, clscale, nscale)
     return _stage_at(model, air, area, v, gam, psi, w, n, sb, cmu, smu)
 
 
@@ -146,6 +148,7 @@ def step_one(model, s, c, d, i, dt, out):
     """Advance aircraft ``i`` of packed state ``s`` under packed commands ``c``; write its
     new state into ``out``."""
     tscale, area = d[THRUST_SCALE, i], d[WING_AREA, i]
+    clscale, nscale = d[CL_MAX_SCALE, i], d[N_MAX_SCALE, i]
     v0, gam0, psi0, h0, w0 = s[_V, i], s[_GAMMA, i], s[_PSI, i], s[_H, i], s[_W, i]
     bank0, n0, thr0, sb0 = s[_BANK, i], s[_N, i], s[_THROTTLE, i], s[_SPEEDBRAKE, i]
     # non-finite command values are replaced by the ones that hold the present inputs
@@ -155,7 +158,7 @@ def step_one(model, s, c, d, i, dt, out):
     sb_cmd, bad4 = finite_or(c[6, i], sb0)
     rejected = bad1 or bad2 or bad3 or bad4
 
-    air0 = air_at(model, h0, v0, thr0, w0, tscale, area, True)
+    air0 = air_at(model, h0, v0, thr0, w0, tscale, area, True, clscale, nscale)
     rho0, _, mach0, coef0, t0, _, _, limits0 = air0
     n_hi, n_lo, lift_lim = limits0
     qs0 = 0.5 * rho0 * v0 * v0 * area
@@ -185,13 +188,13 @@ def step_one(model, s, c, d, i, dt, out):
 
     half = 0.5 * dt
     k1, c1 = _stage_at(model, air0, area, v0, gam0, psi0, w0, n0, sb0, cm0, sm0)
-    k2, c2 = _stage(model, tscale, area, v0 + half * k1[0], gam0 + half * k1[1],
-                    psi0 + half * k1[2], h0 + half * k1[5], w0 + half * k1[6], n_m, thr_m,
-                    sb_m, cmm, smm)
-    k3, c3 = _stage(model, tscale, area, v0 + half * k2[0], gam0 + half * k2[1],
-                    psi0 + half * k2[2], h0 + half * k2[5], w0 + half * k2[6], n_m, thr_m,
-                    sb_m, cmm, smm)
-    k4, c4 = _stage(model, tscale, area, v0 + dt * k3[0], gam0 + dt * k3[1],
+    k2, c2 = _stage(model, tscale, area, clscale, nscale, v0 + half * k1[0],
+                    gam0 + half * k1[1], psi0 + half * k1[2], h0 + half * k1[5],
+                    w0 + half * k1[6], n_m, thr_m, sb_m, cmm, smm)
+    k3, c3 = _stage(model, tscale, area, clscale, nscale, v0 + half * k2[0],
+                    gam0 + half * k2[1], psi0 + half * k2[2], h0 + half * k2[5],
+                    w0 + half * k2[6], n_m, thr_m, sb_m, cmm, smm)
+    k4, c4 = _stage(model, tscale, area, clscale, nscale, v0 + dt * k3[0], gam0 + dt * k3[1],
                     psi0 + dt * k3[2], h0 + dt * k3[5], w0 + dt * k3[6], n_in, thr1, sb1,
                     cm1, sm1)
     sixth = dt / 6.0
@@ -204,7 +207,8 @@ def step_one(model, s, c, d, i, dt, out):
     w1 = w0 + sixth * (k1[6] + 2.0 * (k2[6] + k3[6]) + k4[6])
 
     # The load factor state stays within the available one at the new (q, M).
-    _, _, mach1, _, _, _, _, limits1 = air_at(model, h1, v1, thr1, w1, tscale, area, True)
+    _, _, mach1, _, _, _, _, limits1 = air_at(model, h1, v1, thr1, w1, tscale, area, True,
+                                              clscale, nscale)
     n1 = fmin(fmax(n_in, limits1[1]), limits1[0])
 
     if rejected:
@@ -282,7 +286,8 @@ def outputs_one(model, s, d, i, o):
     v, h, w, n = s[_V, i], s[_H, i], s[_W, i], s[_N, i]
     gam, phi, sb = s[_GAMMA, i], s[_BANK, i], s[_SPEEDBRAKE, i]
     rho, _, mach, coef, t, fuel, _, limits = air_at(model, h, v, s[_THROTTLE, i], w,
-                                                    d[THRUST_SCALE, i], area, True)
+                                                    d[THRUST_SCALE, i], area, True,
+                                                    d[CL_MAX_SCALE, i], d[N_MAX_SCALE, i])
     q = 0.5 * rho * (v * v)
     a, _, _, lift, drag, _ = trim_at(coef[0], coef[2], coef[3], coef[4], q, n, w, sb, area, t,
                                      constant(model, NORMAL_FORCE) != 0.0, model,
@@ -371,15 +376,16 @@ class Simulation:
 
     # -- packing for the kernels ----------------------------------------------------------
     def packed_design(self, shape: tuple[int, ...]) -> np.ndarray:
-        """The design as the kernels take it, (5, N) for states of ``shape``."""
+        """The design as the kernels take it, (7, N) for states of ``shape``."""
         d = self._designs.get(shape)
         if d is None:
             n = int(np.prod(shape))
             rows = (self.design.thrust_scale, self.wing_area_m2, self.design.roll_rate_scale,
-                    self.design.g_onset_scale, self.design.spool_time_scale)
+                    self.design.g_onset_scale, self.design.spool_time_scale,
+                    self.design.cl_max_scale, self.design.n_max_scale)
             d = np.ascontiguousarray(np.array(
                 [np.broadcast_to(np.asarray(r, dtype=float), shape) for r in rows]
-            ).reshape(5, n))
+            ).reshape(len(rows), n))
             self._designs[shape] = d
         return d
 

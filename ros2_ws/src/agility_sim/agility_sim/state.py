@@ -72,13 +72,18 @@ class Commands(NamedTuple):
 
 
 class Design(NamedTuple):
-    """Per-aircraft scale factors on the aircraft file, for parametric batches (default 1)."""
+    """Per-aircraft scale factors on the aircraft file, for parametric batches (default 1).
+
+    ``cl_max_scale`` multiplies the C_Lmax looked up at each Mach, ``n_max_scale`` the
+    structural n_max (the negative limit n_min is not scaled)."""
 
     thrust_scale: np.ndarray | float = 1.0
     wing_area_scale: np.ndarray | float = 1.0
     roll_rate_scale: np.ndarray | float = 1.0
     g_onset_scale: np.ndarray | float = 1.0
     spool_time_scale: np.ndarray | float = 1.0
+    cl_max_scale: np.ndarray | float = 1.0
+    n_max_scale: np.ndarray | float = 1.0
 
 
 def make_commands(

@@ -3,7 +3,6 @@ maneuvers and point metrics, flown in vectorised batches on Dask, written to Par
 analysed (slopes, linear and Sobol sensitivities, metric x trajectory correlations).
 
 Modules: :mod:`spec` (the spec and its validation), :mod:`design` (the designs),
-:mod:`scaling` (per-design aircraft scale factors), :mod:`tasks` (one batch of designs
-flown and measured), :mod:`run` (partitions, Dask, resume, output files),
-:mod:`analysis`, :mod:`charts` and :mod:`report`.
+:mod:`tasks` (one batch of designs flown and measured), :mod:`run` (partitions, Dask,
+resume, output files), :mod:`analysis`, :mod:`charts` and :mod:`report`.
 """

@@ -1,11 +1,11 @@
 """One sweep task: a batch of designs of one aircraft flown and measured, as an Arrow table.
 
 A task is one *piece* of a partition: one maneuver of the spec, flown for the whole
-batch with the vectorised core (:func:`agility_sim.maneuvers.fly` over per-aircraft Mach,
-altitude, weight and :class:`~agility_sim.state.Design` scales; the designs that share
-their C_Lmax and n_max scales fly as one batch, :mod:`agility_metrics.sweep.scaling`). A
-batch the core refuses is flown design by design, so one bad design costs only its own
-row's values. Or the partition's point metrics, vectorised. The metrics come from the
+batch as one batch of the vectorised core (:func:`agility_sim.maneuvers.fly` over
+per-aircraft Mach, altitude, weight and :class:`~agility_sim.state.Design` scales, C_Lmax
+and n_max among them). A batch the core refuses is flown design by design, so one bad
+design costs only its own row's values. Or the partition's point metrics, vectorised
+over every scale likewise. The metrics come from the
 metric library (``maneuver_metrics``, ``trajectory``, ``point_metrics``); nothing is
 computed here. Columns (SI, units in the names):
 
@@ -31,7 +31,6 @@ from agility_sim.maneuvers import build_maneuver, fly
 from agility_sim.state import Design
 from agility_sim.units import FT_M, LBF_N
 
-from agility_metrics.sweep.scaling import groups, scaled_aircraft
 from agility_metrics.sweep.spec import ManeuverSpec, SweepSpec
 
 #: keys of agility_metrics.trajectory.trajectory_outputs (loop-top ones only for loops)
@@ -40,7 +39,7 @@ TRAJECTORY_KEYS = ("time_s", "mach", "altitude_m", "true_airspeed_mps", "flight_
                    "energy_ratio", "altitude_change_max_m", "time_mid_s", "altitude_mid_m",
                    "mach_mid", "downrange_mid_m", "energy_ratio_mid")
 DESIGN_SCALES = ("thrust_scale", "wing_area_scale", "roll_rate_scale", "g_onset_scale",
-                 "spool_time_scale")
+                 "spool_time_scale", "cl_max_scale", "n_max_scale")
 
 
 def _condition(spec: SweepSpec, m: ManeuverSpec | None, f: dict, n: int):
@@ -52,10 +51,11 @@ def _condition(spec: SweepSpec, m: ManeuverSpec | None, f: dict, n: int):
 
 
 def _fly(m: ManeuverSpec, ac: Aircraft, f: dict, mach, alt, dt_s: float):
-    """The maneuver flown by ``ac`` (its C_Lmax and n_max already scaled) for designs ``f``
-    (batch arrays): a FlightRun."""
+    """The maneuver flown by ``ac`` for designs ``f`` (batch arrays): a FlightRun. A scale
+    the maneuver has as a parameter too (thrust, roll rate, ...) is the product of both."""
     man = build_maneuver(m.name, m.params)
-    design = Design(**{k: man.params[k] * np.asarray(f[k], float) for k in DESIGN_SCALES})
+    design = Design(**{k: man.params.get(k, 1.0) * np.asarray(f[k], float)
+                       for k in DESIGN_SCALES})
     weight_lb = ac.weight_n / LBF_N * np.asarray(f["weight_scale"], float)
     return man, fly(man, ac, dt_s, mach=mach, altitude_ft=alt, design=design,
                     weight_lb=weight_lb)
@@ -72,10 +72,10 @@ def _measure(m: ManeuverSpec, man, ac: Aircraft, f1: dict, h: dict, events: list
         v = float(out.get(k, math.nan))
         cols[f"{m.label}.out.{k}"][i] = v
         cols[f"{m.label}.out.{k}.valid"][i] = ok and math.isfinite(v)
-    ac_i = scaled_aircraft(ac, f1["cl_max_scale"], f1["n_max_scale"])
     params = {**man.params, "thrust_scale": man.params["thrust_scale"] * f1["thrust_scale"],
-              "wing_area_scale": man.params["wing_area_scale"] * f1["wing_area_scale"]}
-    ctx = metric_context(ac_i, m.name, h, params=params)
+              "wing_area_scale": man.params["wing_area_scale"] * f1["wing_area_scale"],
+              "cl_max_scale": f1["cl_max_scale"], "n_max_scale": f1["n_max_scale"]}
+    ctx = metric_context(ac, m.name, h, params=params)
     for key, r in compute_maneuver_metrics(m.name, h, events, ctx).items():
         v = float(r.value) if r.value is not None else math.nan
         valid = bool(r.valid) and math.isfinite(v)
@@ -96,21 +96,17 @@ def fly_maneuver(spec: SweepSpec, m: ManeuverSpec, ac: Aircraft, f: dict, cols: 
         cols[f"{m.label}.out.{k}"] = [math.nan] * n
         cols[f"{m.label}.out.{k}.valid"] = [False] * n
     runs: list = [None] * n
-    for (cl, nm), rows in groups(f["cl_max_scale"], f["n_max_scale"]):
-        ac_g = scaled_aircraft(ac, cl, nm)
-        fg = {k: np.asarray(v)[rows] for k, v in f.items()}
-        try:
-            _, run = _fly(m, ac_g, fg, mach[rows], alt[rows], spec.dt_s)
-            for j, i in enumerate(rows):
-                runs[i] = (run, j)
-        except (AgilityError, ValueError, FloatingPointError):
-            for i in rows:  # the batch refused: each design alone, only the bad ones fail
-                fi = {k: np.asarray(v)[i:i + 1] for k, v in f.items()}
-                try:
-                    _, r = _fly(m, ac_g, fi, mach[i:i + 1], alt[i:i + 1], spec.dt_s)
-                    runs[i] = (r, 0)
-                except (AgilityError, ValueError, FloatingPointError) as exc:
-                    runs[i] = (None, f"{type(exc).__name__}: {exc}")
+    try:
+        _, run = _fly(m, ac, f, mach, alt, spec.dt_s)
+        runs = [(run, i) for i in range(n)]
+    except (AgilityError, ValueError, FloatingPointError):
+        for i in range(n):  # the batch refused: each design alone, only the bad ones fail
+            fi = {k: np.asarray(v)[i:i + 1] for k, v in f.items()}
+            try:
+                _, r = _fly(m, ac, fi, mach[i:i + 1], alt[i:i + 1], spec.dt_s)
+                runs[i] = (r, 0)
+            except (AgilityError, ValueError, FloatingPointError) as exc:
+                runs[i] = (None, f"{type(exc).__name__}: {exc}")
     for i, (r, j) in enumerate(runs):
         if r is None:
             cols[f"{m.label}.error"][i] = j
@@ -143,28 +139,40 @@ def point_columns(spec: SweepSpec, ac: Aircraft, f: dict, cols: dict) -> None:
     kw = {"weight_n": ac.weight_n * np.asarray(f["weight_scale"], float),
           "thrust_scale": np.asarray(f["thrust_scale"], float),
           "wing_area_scale": np.asarray(f["wing_area_scale"], float)}
+    lim = {"cl_max_scale": np.asarray(f["cl_max_scale"], float),
+           "n_max_scale": np.asarray(f["n_max_scale"], float)}
     cols["point.error"] = [""] * n
     for k in spec.point_metrics:
         cols[f"point.{k}"] = np.full(n, np.nan)
+    rr = np.asarray(f["roll_rate_scale"], float)
     spool = np.asarray(f["spool_time_scale"], float)
-    for (cl, nm, rr), rows in groups(f["cl_max_scale"], f["n_max_scale"],
-                                     f["roll_rate_scale"]):
-        kw_g = {k: v[rows] for k, v in kw.items()}
-        try:
-            ac_p = scaled_aircraft(ac, cl, nm, rr)
-            with np.errstate(all="ignore"):
-                got = pm.point_metrics(ac_p, alt[rows] * FT_M, mach[rows], **kw_g)
-                for prefix, transition in AXIAL_KEYS.items():
-                    if np.any(spool[rows] != 1.0) and f"{prefix}_mps2" in got:
-                        aa = pm.axial_agility_point(ac_p, alt[rows] * FT_M, mach[rows],
-                                                    spool_time_scale=spool[rows],
-                                                    transition=transition, **kw_g)
-                        got[f"{prefix}_mps2"] = aa.value_mps2
-                        got[f"{prefix}_transition_time_s"] = aa.transition_time_s
-        except (AgilityError, ValueError, TypeError, FloatingPointError) as exc:
-            for i in rows:
+    h_m = alt * FT_M
+
+    def at(rows) -> dict:
+        sub = {k: v[rows] for k, v in {**kw, **lim}.items()}
+        with np.errstate(all="ignore"):
+            got = pm.point_metrics(ac, h_m[rows], mach[rows], **sub,
+                                   roll_rate_limit_scale=rr[rows])
+            for prefix, transition in AXIAL_KEYS.items():
+                if np.any(spool[rows] != 1.0) and f"{prefix}_mps2" in got:
+                    aa = pm.axial_agility_point(
+                        ac, h_m[rows], mach[rows], spool_time_scale=spool[rows],
+                        transition=transition, **{k: sub[k] for k in kw})
+                    got[f"{prefix}_mps2"] = aa.value_mps2
+                    got[f"{prefix}_transition_time_s"] = aa.transition_time_s
+        return got
+
+    errors = (AgilityError, ValueError, TypeError, FloatingPointError)
+    try:
+        batches = [(np.arange(n), at(np.arange(n)))]
+    except errors:  # the batch refused: each design alone, only the bad ones fail
+        batches = []
+        for i in range(n):
+            try:
+                batches.append((np.array([i]), at(np.array([i]))))
+            except errors as exc:
                 cols["point.error"][i] = f"{type(exc).__name__}: {exc}"
-            continue
+    for rows, got in batches:
         for k in spec.point_metrics:
             v = np.asarray(got.get(k, np.nan), dtype=float)
             cols[f"point.{k}"][rows] = np.broadcast_to(v, (rows.size,))
