@@ -342,11 +342,18 @@ def _pack(values, n: int) -> np.ndarray:
     return packed.reshape(len(values), n)
 
 
+def _shape(value) -> tuple[int, ...]:
+    """np.shape of a state field, without its cost for numpy values (one aircraft's
+    fields are numpy scalars, a batch's arrays: both carry their shape)."""
+    shape = getattr(value, "shape", None)
+    return np.shape(value) if shape is None else shape
+
+
 def _state_of(packed: np.ndarray, shape: tuple[int, ...]) -> SimState:
     """The SimState of a packed (16, N) array: row views for a batch; numpy scalars (0-d,
     like the arrays of one aircraft, and far quicker to make) for one aircraft."""
     if shape == ():
-        rows = list(packed[:, 0])
+        rows = list(packed.flat)  # (16, 1): the flat iterator makes the scalars quickest
         rows[_STEP] = np.int64(rows[_STEP])
         rows[_FLAGS] = np.uint32(rows[_FLAGS])
     else:
@@ -474,10 +481,10 @@ class Simulation:
     # -- the step -----------------------------------------------------------------------
     def step(self, state: SimState, cmd: Commands) -> SimState:
         """Advance every active aircraft by one step of ``dt_s`` under ``cmd``."""
-        shape = np.shape(state.time_s)
+        shape = _shape(state.time_s)
         s = self.packed_state(state)
         n = s.shape[1]
-        out = np.empty_like(s)
+        out = np.empty(s.shape)
         kernel = step_packed_parallel if n >= PARALLEL_MIN_AIRCRAFT else step_packed
         kernel(self.model, s, self._packed_commands(cmd, n), self.packed_design(shape),
                self.dt_s, out)
@@ -486,7 +493,7 @@ class Simulation:
     # -- derived quantities ---------------------------------------------------------
     def outputs(self, state: SimState) -> Outputs:
         """All derived quantities of ``state``."""
-        shape = np.shape(state.time_s)
+        shape = _shape(state.time_s)
         s = self.packed_state(state)
         o = np.empty((N_OUTPUTS, s.shape[1]))
         outputs_packed(self.model, s, self.packed_design(shape), o)
@@ -496,7 +503,7 @@ class Simulation:
 def outputs_of(packed: np.ndarray, shape: tuple[int, ...]) -> Outputs:
     """The Outputs of a packed (28, N) array (numpy scalars for one aircraft)."""
     if shape == ():
-        rows = list(packed[:, 0])
+        rows = list(packed.flat)
         rows[27] = np.uint32(rows[27])
     else:
         rows = [packed[k].reshape(shape) for k in range(N_OUTPUTS)]
