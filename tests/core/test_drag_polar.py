@@ -62,3 +62,58 @@ def test_bundled_jsbsim_aircraft_load_and_have_provenance(name):
     pp = point_performance(ac, 3048.0, 0.6)
     assert 1.0 < float(pp.load_factor_sustained) <= float(pp.load_factor_available)
     assert np.isfinite(float(pp.specific_excess_power_mps))
+
+
+def _with_cl_max_by_altitude(low: float, high: float) -> dict:
+    """The F-99A with C_Lmax(altitude, Mach): its per-Mach row times ``low`` at 0 ft and
+    times ``high`` at 20,000 ft."""
+    data = _f99a_data()
+    row = data["aerodynamics"]["cl_max"]["values"]
+    data["aerodynamics"]["cl_max"] = {
+        "units": "-", "altitude": {"units": "ft", "values": [0.0, 20000.0]},
+        "values": [[low * v for v in row], [high * v for v in row]]}
+    return data
+
+
+def test_cl_max_by_altitude_is_bilinear_and_flies_in_the_core():
+    """C_Lmax against altitude and Mach: halfway in altitude it is the mean of the rows
+    (here the plain file's value), the point metrics' lift limit and the compiled
+    simulator's available load factor both use it, and an altitude outside the table is
+    clamped and flagged."""
+    from agility_metrics.point import load_factor_available
+    from agility_sim.maneuvers import build_maneuver, fly
+
+    plain = parse_aircraft(_f99a_data(), "plain")
+    ac = parse_aircraft(_with_cl_max_by_altitude(0.8, 1.2), "by-altitude")
+    h10, mach = 10000.0 * 0.3048, np.array([0.3, 0.55, 0.9])
+    assert np.all(np.isnan(ac.aero(mach)[0][1]))  # the per-Mach row is not the fact
+    v, clamped = ac.cl_max(h10, mach)
+    assert v == pytest.approx(plain.cl_max(h10, mach)[0], rel=1e-12) and not clamped.any()
+    low, c0 = ac.cl_max(0.0, mach)
+    assert low == pytest.approx(0.8 * plain.aero(mach)[0][1], rel=1e-12) and not c0.any()
+    top, c30 = ac.cl_max(30000.0 * 0.3048, mach)
+    assert top == pytest.approx(1.2 * plain.aero(mach)[0][1], rel=1e-12) and c30.all()
+    for h in (0.0, h10, 6096.0):
+        n_a, lim_a = load_factor_available(ac, h, 0.3)
+        n_p, _ = load_factor_available(plain, h, 0.3)
+        scale = float(ac.cl_max(h, 0.3)[0] / plain.cl_max(h, 0.3)[0])
+        assert bool(lim_a) and float(n_a) == pytest.approx(scale * float(n_p), rel=1e-12)
+    # the simulator holds N_z = L/W within C_Lmax(h, M) q S / W along a flight
+    run = fly(build_maneuver("combat_cycle", {"max_time_s": 8.0}), ac, mach=np.array([0.4]),
+              altitude_ft=np.array([15000.0]))
+    hist = run.single(0)
+    cl = ac.cl_max(hist["altitude_m"], hist["mach"])[0]
+    lift_limit = cl * hist["dynamic_pressure_pa"] * ac.wing_area_m2 / hist["weight_n"]
+    assert np.all(hist["load_factor"] <= lift_limit * (1 + 1e-12))
+    assert np.any(np.isclose(hist["load_factor_available"], lift_limit, rtol=1e-12))
+
+
+def test_cl_max_altitude_table_shape_is_checked():
+    data = _with_cl_max_by_altitude(1.0, 1.0)
+    data["aerodynamics"]["cl_max"]["values"] = data["aerodynamics"]["cl_max"]["values"][:1]
+    with pytest.raises(AircraftFileError, match="cl_max.values"):
+        parse_aircraft(data, "bad.yaml")
+    data = _with_cl_max_by_altitude(1.0, 1.0)
+    data["aerodynamics"]["cl_max"]["altitude"]["units"] = "s"
+    with pytest.raises(AircraftFileError, match="cl_max.altitude.units"):
+        parse_aircraft(data, "bad.yaml")

@@ -217,7 +217,13 @@ def _aircraft_problem(ac) -> str | None:
         return "thrust table not finite or negative"
     if np.any(thrust[0] > thrust[1]) or np.any(thrust[1] > thrust[2]):
         return "idle > MIL or MIL > max thrust"
-    if not np.all(np.isfinite(ac.aero.y)):
+    aero = ac.aero.y
+    if ac.cl_max_altitude is not None:  # the per-Mach C_Lmax row is NaN then
+        from agility_sim.aircraft import AERO_FIELDS
+
+        aero = np.vstack([np.delete(aero, AERO_FIELDS.index("cl_max"), axis=0),
+                          ac.cl_max_altitude.z])
+    if not np.all(np.isfinite(aero)):
         return "aerodynamic table not finite"
     return None
 

@@ -62,7 +62,7 @@ def load_factor_available(ac: Aircraft, altitude_m, mach, weight_n=None, wing_ar
     w = ac.weight_n if weight_n is None else weight_n
     atm = atmosphere(altitude_m)
     q = 0.5 * atm.density_kgpm3 * (np.asarray(mach, float) * atm.speed_of_sound_mps) ** 2
-    n_hi, _, lift = aerodynamics.load_factor_limits(ac, q, mach, w,
+    n_hi, _, lift = aerodynamics.load_factor_limits(ac, altitude_m, q, mach, w,
                                                     ac.wing_area_m2 * wing_area_scale,
                                                     cl_max_scale, n_max_scale)
     return n_hi, lift
@@ -96,7 +96,7 @@ def corner(ac: Aircraft, altitude_m, weight_n=None, wing_area_scale=1.0, cl_max_
     mach = np.full(np.broadcast_shapes(np.shape(altitude_m), np.shape(w), np.shape(s),
                                        n_max.shape, cl_scale.shape), 0.6)
     for _ in range(30):
-        clmax = ac.aero_coefficients(mach)[0][1] * cl_scale
+        clmax = ac.cl_max(altitude_m, mach)[0] * cl_scale
         v = em.corner_speed_mps(n_max, w, atm.density_kgpm3, s, clmax)
         mach = v / atm.speed_of_sound_mps
     return mach, v

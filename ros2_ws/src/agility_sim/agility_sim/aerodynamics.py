@@ -140,13 +140,14 @@ def state_limits(ac: Aircraft, lift_load_factor, thrust_n, weight_n, cla_qs_n,
     return out[0].reshape(shape), out[1].reshape(shape), out[2].reshape(shape) != 0.0
 
 
-def load_factor_limits(ac: Aircraft, dynamic_pressure_pa, mach, weight_n, wing_area_m2,
-                       cl_max_scale=1.0, n_max_scale=1.0):
+def load_factor_limits(ac: Aircraft, altitude_m, dynamic_pressure_pa, mach, weight_n,
+                       wing_area_m2, cl_max_scale=1.0, n_max_scale=1.0):
     """The energy-maneuverability available load factor n_i = min(n_max, C_Lmax q S / W)
     (and its negative counterpart) and whether each is lift-limited: thrust's normal
     component left out, as in the thesis's point metrics (agility_metrics.point). C_Lmax
-    and n_max are the aircraft's times the (per-point) scales, as the core's Design."""
-    clmax = ac.aero.fields(mach)[0][1] * np.asarray(cl_max_scale, dtype=float)
+    (at the altitude and Mach) and n_max are the aircraft's times the (per-point) scales,
+    as the core's Design."""
+    clmax = ac.cl_max(altitude_m, mach)[0] * np.asarray(cl_max_scale, dtype=float)
     return limits_from_lift(ac, clmax * dynamic_pressure_pa * wing_area_m2 / weight_n,
                             n_max_scale)
 

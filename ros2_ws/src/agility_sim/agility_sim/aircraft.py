@@ -33,7 +33,7 @@ FIELD_KINDS = {
     "configuration.alpha_max": "angle",
     "aerodynamics.lift_curve_slope": "per angle",
     **{f"aerodynamics.{f}": "dimensionless" for f in AERO_FIELDS[1:]},
-    "aerodynamics.drag_polar": "dimensionless",
+    "aerodynamics.drag_polar": "dimensionless", "aerodynamics.cl_max.altitude": "length",
     "propulsion.altitude": "length",
     **{f"propulsion.{f}": "force" for f in THRUST_FIELDS},
     "propulsion.tsfc_max": "rate", "propulsion.tsfc_mil": "rate",
@@ -77,6 +77,9 @@ class Aircraft:
     #: Optional tabulated clean polar C_D(|C|, Mach) replacing C_D0 + K C^2
     #: (``aerodynamics.drag_polar``); None: the parabolic polar.
     drag_polar: Table2D | None = None
+    #: Optional C_Lmax(altitude [m], Mach) (``aerodynamics.cl_max`` with an ``altitude``
+    #: axis); the ``cl_max`` row of ``aero`` is then NaN: read C_Lmax by :meth:`cl_max`.
+    cl_max_altitude: Table2D | None = None
 
     @property
     def drag_on_normal_force(self) -> bool:
@@ -84,8 +87,20 @@ class Aircraft:
         return self.induced_drag_basis == "normal_force"
 
     def aero_coefficients(self, mach) -> tuple[np.ndarray, np.ndarray]:
-        """(k, *shape) array of AERO_FIELDS at ``mach``, and the clamped mask."""
+        """(k, *shape) array of AERO_FIELDS at ``mach``, and the clamped mask (the cl_max
+        row is NaN when C_Lmax depends on altitude: :meth:`cl_max`)."""
         return self.aero(mach)
+
+    def cl_max(self, altitude_m, mach) -> tuple[np.ndarray, np.ndarray]:
+        """(C_Lmax, clamped) at (``altitude_m``, ``mach``), broadcast together: the
+        altitude table where the file has one, else the per-Mach row."""
+        if self.cl_max_altitude is not None:
+            (v,), clamped = self.cl_max_altitude.fields(altitude_m, mach)
+            return v, clamped
+        shape = np.broadcast_shapes(np.shape(altitude_m), np.shape(mach))
+        fields, clamped = self.aero.fields(np.broadcast_to(np.asarray(mach, float), shape))
+        v = fields[AERO_FIELDS.index("cl_max")]
+        return v, clamped
 
     @property
     def wing_loading_pa(self) -> float:
@@ -229,7 +244,19 @@ def parse_aircraft(data: object, source: str, text: str = "") -> Aircraft:
     mach_aero = r.axis("aerodynamics.mach", 0.0, 10.0)
     n_aero = (mach_aero.size,)
 
-    aero = np.stack([r.table(f"aerodynamics.{f}", n_aero, *AERO_RANGES[f]) for f in AERO_FIELDS])
+    cl_node = (data.get("aerodynamics") or {}).get("cl_max")
+    cl_max_altitude = None
+    rows = []
+    for f in AERO_FIELDS:
+        if f == "cl_max" and isinstance(cl_node, dict) and "altitude" in cl_node:
+            # C_Lmax against altitude (rows) and the aerodynamic Mach axis (columns)
+            alt_cl = r.axis("aerodynamics.cl_max.altitude", -2000.0, 100000.0)
+            cl_max_altitude = Table2D(alt_cl, mach_aero, r.table(
+                "aerodynamics.cl_max", (alt_cl.size, mach_aero.size), *AERO_RANGES[f]))
+            rows.append(np.full(n_aero, np.nan))
+        else:
+            rows.append(r.table(f"aerodynamics.{f}", n_aero, *AERO_RANGES[f]))
+    aero = np.stack(rows)
     basis = (data.get("aerodynamics") or {}).get("induced_drag_basis", "lift")
     if basis not in INDUCED_DRAG_BASES:
         raise AircraftFileError(source, "aerodynamics.induced_drag_basis",
@@ -285,6 +312,7 @@ def parse_aircraft(data: object, source: str, text: str = "") -> Aircraft:
                               else r.quantity("controls.spool_time", 1e-3, 100.0)),
         induced_drag_basis=basis,
         drag_polar=polar,
+        cl_max_altitude=cl_max_altitude,
     )
     idle, mil, mx = thrust
     if np.any(idle > mil):

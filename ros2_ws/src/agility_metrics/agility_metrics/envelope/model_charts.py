@@ -19,6 +19,8 @@ from agility_metrics.envelope.charts import figure, save
 DEG = np.pi / 180.0
 #: the Machs of the per-Mach model curves (the thesis's three trajectory Machs)
 MODEL_MACHS = (0.2728, 0.4, 0.8)
+#: the altitude of the C_L-alpha curves of a file whose C_Lmax depends on altitude [ft]
+CL_ALPHA_ALT_FT = 10000.0
 
 
 def _aero(ac: Aircraft, mach) -> dict[str, np.ndarray]:
@@ -48,12 +50,14 @@ def model_charts(ac: Aircraft, out: Path) -> list[Path]:
     # Fig. 12: C_L against alpha, linear to C_Lmax, at the trajectory Machs
     alpha = np.linspace(0.0, ac.alpha_max_rad, 61)
     curves = []
+    by_alt = ac.cl_max_altitude is not None
     for m in MODEL_MACHS:
         c = _aero(ac, m)
-        curves.append((f"M {m:g}", np.minimum(float(c["lift_curve_slope"]) * alpha,
-                                               float(c["cl_max"]))))
+        top = float(ac.cl_max(CL_ALPHA_ALT_FT * FT_M, m)[0])
+        curves.append((f"M {m:g}", np.minimum(float(c["lift_curve_slope"]) * alpha, top)))
+    at = f" (C_Lmax at {CL_ALPHA_ALT_FT:,.0f} ft)" if by_alt else ""
     paths.append(_line(ac, out, "model_cl_alpha", alpha / DEG, curves, "alpha [deg]",
-                       "C_L [-]", "Trimmed C_L vs alpha (Fig. 12 format)",
+                       "C_L [-]", f"Trimmed C_L vs alpha{at} (Fig. 12 format)",
                        ("alpha_deg", *(f"cl_m{m:g}" for m in MODEL_MACHS))))
     # Fig. 13: drag due to lift, K C^2 (C on the file's induced-drag basis)
     cl = np.linspace(0.0, 1.8, 61)
@@ -66,11 +70,19 @@ def model_charts(ac: Aircraft, out: Path) -> list[Path]:
                        ("c", *(f"cdi_m{m:g}" for m in MODEL_MACHS))))
     for stem, key, label, fig_no in (("model_cd0_mach", "cd0", "C_D0 [-]", 14),
                                      ("model_speedbrake_cd_mach", "speedbrake_cd",
-                                      "speed-brake C_D [-]", 15),
-                                     ("model_cl_max_mach", "cl_max", "C_Lmax [-]", 16)):
+                                      "speed-brake C_D [-]", 15)):
         paths.append(_line(ac, out, stem, machs, [(label, a[key])], "Mach", label,
                            f"{label.split(' [')[0]} vs Mach (Fig. {fig_no} format)",
                            ("mach", key)))
+    # Fig. 16: C_Lmax against Mach (one curve per altitude of the file's table, if any)
+    if by_alt:
+        alts_ft = ac.cl_max_altitude.x / FT_M
+        ys = [(f"{h:,.0f} ft", ac.cl_max(h * FT_M, machs)[0]) for h in alts_ft]
+        cols = ("mach", *(f"cl_max_{h:.0f}ft" for h in alts_ft))
+    else:
+        ys, cols = [("C_Lmax [-]", a["cl_max"])], ("mach", "cl_max")
+    paths.append(_line(ac, out, "model_cl_max_mach", machs, ys, "Mach", "C_Lmax [-]",
+                       "C_Lmax vs Mach (Fig. 16 format)", cols))
     # Figs. 17-18: thrust against altitude at the trajectory Machs
     alt_ft = np.linspace(0.0, 50000.0, 101)
     th = {m: ac.thrust_n.fields(alt_ft * FT_M, np.full_like(alt_ft, m))[0] for m in MODEL_MACHS}
