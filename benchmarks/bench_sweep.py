@@ -11,14 +11,18 @@ Measures, in one run on this machine:
   the point metrics; every design its own pair of scales), flown serially: designs/s,
   against the same design over thrust and wing area (the core's own per-aircraft scales);
 * the thesis's study as a sweep (the bundled ``thesis`` spec: 29 designs, each trajectory
-  flown for the variations of its tables) on 2 workers against the current headless
-  ``study`` matrix (121 runs, records only, 2 jobs): wall times and their ratio.
+  flown for the variations of its tables) against the headless ``study`` matrix (121
+  runs, 2 jobs), interleaved ``--repeats`` times (medians): in this process on a
+  LocalCluster of 2 threads (what the sweep picks for so small a sweep) and of 2 worker
+  processes (start included, and without it) against the matrix (records only); and end
+  to end, ``agility sweep thesis --no-report`` against ``agility study --headless
+  --no-report`` (its bags written).
 
 A benchmark, not a test: ratios, no asserted times; other load on the machine lowers
 every number (each line says the load average when it was measured).
 
 Run: ``tools/env.sh python benchmarks/bench_sweep.py [--designs N] [--batch N]
-[--sobol N] [--skip-study]``.
+[--sobol N] [--skip-study] [--repeats N]``.
 """
 
 from __future__ import annotations
@@ -26,12 +30,17 @@ from __future__ import annotations
 import argparse
 import os
 import shutil
+import statistics
+import subprocess
 import tempfile
 import time
 from pathlib import Path
 
-from agility_metrics.sweep.run import local_client, read_table, run_sweep
+from agility_metrics.sweep.design import design_count
+from agility_metrics.sweep.run import local_client, run_sweep
 from agility_metrics.sweep.spec import load_spec, parse_spec
+
+AGILITY = Path(__file__).resolve().parents[1] / "agility"
 
 
 def combat_cycle_spec(designs: int, batch: int):
@@ -87,6 +96,8 @@ def main() -> int:
     ap.add_argument("--designs", type=int, default=10_000, help="0: the study comparison only")
     ap.add_argument("--batch", type=int, default=250, help="designs per task")
     ap.add_argument("--skip-study", action="store_true")
+    ap.add_argument("--repeats", type=int, default=3,
+                    help="interleaved repetitions of the study comparison (medians)")
     ap.add_argument("--sobol", type=int, default=64,
                     help="Sobol base samples over C_Lmax and n_max, flown serially (0: skip)")
     args = ap.parse_args()
@@ -97,7 +108,7 @@ def main() -> int:
         if args.designs > 0:
             _designs(args, work)
         if not args.skip_study:
-            _study(work)
+            _study(work, args.repeats)
     finally:
         shutil.rmtree(work, ignore_errors=True)
     return 0
@@ -136,38 +147,79 @@ def _sobol(args, work: Path) -> None:
           f"x{rate['cl_max_scale'] / rate['thrust_scale']:4.2f} (one batch each: ~x1)")
 
 
-def _study(work: Path) -> None:
-    from agility_metrics.study.driver import run_matrix
-    from agility_metrics.study.matrix import build_matrix
+def _median(xs: list[float]) -> float:
+    return statistics.median(xs)
 
-    specs = build_matrix()
+
+def _thesis_on(kind: str, thesis, out: Path) -> tuple[float, float]:
+    """(wall including the cluster's start, the cluster's start) of the thesis spec on a
+    LocalCluster of 2 worker processes or of 2 threads in this process."""
     t0 = time.perf_counter()
-    out = run_matrix(specs, work / "study", jobs=2, write_bags=False)
-    t_study = time.perf_counter() - t0
-    assert all(o.status == "completed" for o in out), [o for o in out if o.status != "completed"]
-    thesis = load_spec("thesis")
-    t0 = time.perf_counter()
-    client = local_client(2)
-    client.run(lambda: __import__("agility_metrics.sweep.tasks"))  # workers' imports
+    client = local_client(2, processes=kind == "processes")
+    if kind == "processes":
+        client.run(lambda: __import__("agility_metrics.sweep.tasks"))  # workers' imports
     t_start = time.perf_counter() - t0
     try:
-        res = run_sweep(thesis, work / "thesis", client=client, progress=False)
+        res = run_sweep(thesis, out, client=client, progress=False)
     finally:
         cluster = client.cluster
         client.close()
         cluster.close()
-    t_sweep = time.perf_counter() - t0
-    flights = int(sum(sum(read_table(work / "thesis").column(f"{m.label}.completed")
-                              .to_pylist()) for m in thesis.maneuvers))
-    print(f"study (headless, 2 jobs, records only): {len(specs)} runs in {t_study:6.1f} s "
-          f"({len(specs) / t_study:5.2f} runs/s; {_load()})")
-    print(f"thesis spec (LocalCluster 2 workers, start included): {res.designs} designs, "
-          f"{len(thesis.maneuvers)} maneuvers, {flights} flights in {t_sweep:6.1f} s "
-          f"({flights / t_sweep:5.2f} flights/s)")
-    print(f"  of which the cluster's start and the workers' imports {t_start:5.1f} s; the "
-          f"sweep alone x{(t_sweep - t_start) / t_study:4.2f} the study's time")
-    print(f"thesis spec / study wall time: x{t_sweep / t_study:4.2f} "
-          f"(flights per second x{flights / t_sweep / (len(specs) / t_study):4.2f})")
+    assert not res.failed, res.failed
+    return time.perf_counter() - t0, t_start
+
+
+def _study(work: Path, repeats: int) -> None:
+    """The thesis spec against the study, interleaved ``repeats`` times (medians): in this
+    process (the study's matrix, records only, on 2 jobs; the spec on the cluster the
+    sweep picks for it, 2 threads here, and on 2 worker processes), then end to end as
+    the commands a user types (``agility study --headless --no-report`` writes its bags,
+    ``agility sweep thesis --no-report`` its table)."""
+    from agility_metrics.study.driver import run_matrix
+    from agility_metrics.study.matrix import build_matrix
+    from agility_metrics.sweep.run import THREADS_MAX_FLIGHTS, flight_count
+
+    specs = build_matrix()
+    thesis = load_spec("thesis")
+    flights = flight_count(thesis)
+    picked = "threads" if flights <= THREADS_MAX_FLIGHTS else "processes"
+    t: dict[str, list[float]] = {k: [] for k in ("study", "threads", "processes", "start",
+                                                 "cli study", "cli sweep")}
+    loads = []
+    for r in range(repeats):
+        t0 = time.perf_counter()
+        out = run_matrix(specs, work / f"study{r}", jobs=2, write_bags=False)
+        t["study"].append(time.perf_counter() - t0)
+        assert all(o.status == "completed" for o in out), \
+            [o for o in out if o.status != "completed"]
+        t["threads"].append(_thesis_on("threads", thesis, work / f"thesis-t{r}")[0])
+        wall, start = _thesis_on("processes", thesis, work / f"thesis-p{r}")
+        t["processes"].append(wall)
+        t["start"].append(start)
+        loads.append(os.getloadavg()[0])
+    for r in range(repeats):
+        for key, cmd in (("cli study", ["study", "--headless", "--jobs", "2", "--no-report",
+                                        "--out", str(work / f"cli-study{r}")]),
+                         ("cli sweep", ["sweep", "thesis", "--no-report",
+                                        "--out", str(work / f"cli-sweep{r}")])):
+            t0 = time.perf_counter()
+            subprocess.run([str(AGILITY), *cmd], check=True, capture_output=True)
+            t[key].append(time.perf_counter() - t0)
+        loads.append(os.getloadavg()[0])
+    m = {k: _median(v) for k, v in t.items()}
+    load = f"load {min(loads):.1f}..{max(loads):.1f}"
+    print(f"thesis spec: {design_count(thesis)} designs, {len(thesis.maneuvers)} maneuvers, "
+          f"{flights} flights (the sweep picks {picked} for it); study: {len(specs)} runs; "
+          f"medians of {repeats}; {load}")
+    print(f"  study (headless, 2 jobs, records only):      {m['study']:5.2f} s")
+    print(f"  thesis spec, LocalCluster of 2 threads:      {m['threads']:5.2f} s "
+          f"= x{m['threads'] / m['study']:4.2f} the study's time (start included)")
+    print(f"  thesis spec, LocalCluster of 2 processes:    {m['processes']:5.2f} s "
+          f"= x{m['processes'] / m['study']:4.2f} (start and imports {m['start']:4.2f} s; "
+          f"without them x{(m['processes'] - m['start']) / m['study']:4.2f})")
+    print(f"  agility study --headless --jobs 2 --no-report: {m['cli study']:5.2f} s")
+    print(f"  agility sweep thesis --no-report:            {m['cli sweep']:5.2f} s "
+          f"= x{m['cli sweep'] / m['cli study']:4.2f} the command's time")
 
 
 if __name__ == "__main__":

@@ -1,6 +1,7 @@
 """Sweeps on a real distributed.LocalCluster (2 worker processes): equal to the serial run
 bit for bit, with a worker killed mid-sweep, resumed after an interrupt, and through the
-command line against the cluster's scheduler address."""
+command line against the cluster's scheduler address; a small sweep on the LocalCluster of
+threads the sweep picks for it, equal too."""
 
 from __future__ import annotations
 
@@ -11,8 +12,15 @@ import subprocess
 import pyarrow.parquet as pq
 import pytest
 import yaml
-from agility_metrics.sweep.run import read_table, run_sweep
-from agility_metrics.sweep.spec import parse_spec
+from agility_metrics.sweep.run import (
+    THREADS_MAX_FLIGHTS,
+    client_for,
+    flight_count,
+    read_table,
+    run_sweep,
+    wants_processes,
+)
+from agility_metrics.sweep.spec import load_spec, parse_spec
 from conftest import AGILITY
 
 pytestmark = pytest.mark.slow
@@ -134,3 +142,30 @@ def test_cli_against_a_scheduler_address(serial, client, tmp_path):
     report = (out / "report" / "report.md").read_text()
     assert "Do the metrics predict the trajectory outcomes?" in report
     assert (out / "report" / "tornado.png").stat().st_size > 1000
+
+
+def test_a_small_sweep_runs_on_threads_and_equals_serial(spec, serial, tmp_path):
+    """8 flights: a LocalCluster of threads in this process (worker processes would cost
+    more to start than the sweep takes), the same table."""
+    c, where = client_for(spec)
+    try:
+        assert "threads in this process" in where and "8 flights" in where
+        assert all(w["nthreads"] >= 1 for w in c.scheduler_info()["workers"].values())
+        assert len(c.scheduler_info()["workers"]) == 1
+        res = run_sweep(spec, tmp_path, client=c)
+    finally:
+        cluster = c.cluster
+        c.close()
+        cluster.close()
+    assert res.flown_designs == 8 and not res.failed
+    _same(tmp_path, serial)
+
+
+def test_flights_decide_threads_or_processes():
+    """The thesis spec flies each trajectory for its tables' variations only: 116 flights
+    (the study's 121 runs but Table 28's five unload-rate runs); a larger sweep, or
+    workers asked for: processes."""
+    assert flight_count(load_spec("thesis")) == 116
+    assert not wants_processes(116)
+    assert wants_processes(THREADS_MAX_FLIGHTS + 1)
+    assert wants_processes(116, workers=2)

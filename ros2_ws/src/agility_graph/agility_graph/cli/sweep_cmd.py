@@ -25,7 +25,9 @@ def register(sub) -> None:
                    help="an existing Dask scheduler, e.g. tcp://HOST:8786 (its workers need "
                         "agility importable); default: a LocalCluster")
     p.add_argument("--workers", type=int, default=None,
-                   help="LocalCluster worker processes (default: the core count)")
+                   help="LocalCluster worker processes (default: the core count; a small "
+                        "sweep, at most 2,000 flights, runs on that many threads in this "
+                        "process unless --workers is given)")
     p.add_argument("--serial", action="store_true",
                    help="no Dask: fly the partitions one after another in this process")
     p.add_argument("--resume", action="store_true",
@@ -57,7 +59,7 @@ def run(args) -> int:
     client = None
     where = "serial"
     if not args.serial:
-        client, where = _client(args)
+        client, where = _client(args, spec)
     sys.stderr.write(f"agility sweep: {spec.name}: {n} designs ({spec.method}) on {where} "
                      f"-> {args.out}\n")
     try:
@@ -82,7 +84,7 @@ def run(args) -> int:
     return 0
 
 
-def _client(args):
+def _client(args, spec):
     if args.scheduler:
         from distributed import Client
 
@@ -92,10 +94,9 @@ def _client(args):
             raise AgilityError(f"--scheduler {args.scheduler}: cannot connect "
                                f"({type(exc).__name__}: {exc})") from None
         return c, f"scheduler {args.scheduler}"
-    from agility_metrics.sweep.run import local_client
+    from agility_metrics.sweep.run import client_for
 
-    c = local_client(args.workers)
-    return c, f"a LocalCluster of {len(c.scheduler_info()['workers'])} workers"
+    return client_for(spec, args.workers)
 
 
 def _close(client, own: bool) -> None:

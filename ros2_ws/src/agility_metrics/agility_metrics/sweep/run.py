@@ -150,14 +150,54 @@ def prepare_out(spec: SweepSpec, out: Path, resume: bool, n_designs: int,
     return parts
 
 
-def local_client(workers: int | None = None):
-    """A Client of a new LocalCluster: one single-threaded worker process per core."""
+#: a sweep of at most this many flights runs on a LocalCluster of threads in this process:
+#: starting worker processes, each importing the package and loading the compiled kernels,
+#: costs 2-3 s, more than such a sweep takes on threads (a flight and its metrics take
+#: ~5 ms; the kernels release the GIL, the metrics do not: 2 threads fly ~1.2x one)
+THREADS_MAX_FLIGHTS = 2000
+
+
+def flight_count(spec: SweepSpec, designs: dict | None = None) -> int:
+    """The flights of a sweep: each maneuver's designs (``only`` counted)."""
+    designs = build_designs(spec) if designs is None else designs
+    n = len(designs["design_id"])
+    varied = np.asarray(designs.get("oat_parameter", ["baseline"] * n), dtype=object)
+    return int(sum(n if not m.only else np.isin(varied, ("baseline", *m.only)).sum()
+                   for m in spec.maneuvers))
+
+
+def local_client(workers: int | None = None, processes: bool = True):
+    """A Client of a new LocalCluster of ``workers`` (default: the core count): single-
+    threaded worker processes, or (``processes=False``) one worker in this process with
+    that many threads."""
     from distributed import Client, LocalCluster
 
     n = workers or os.cpu_count() or 1
-    cluster = LocalCluster(n_workers=n, threads_per_worker=1, processes=True,
-                           dashboard_address=None, silence_logs=40)
+    if processes:
+        cluster = LocalCluster(n_workers=n, threads_per_worker=1, processes=True,
+                               dashboard_address=None, silence_logs=40)
+    else:
+        cluster = LocalCluster(n_workers=1, threads_per_worker=n, processes=False,
+                               dashboard_address=None, silence_logs=40)
     return Client(cluster)
+
+
+def wants_processes(flights: int, workers: int | None = None) -> bool:
+    """Worker processes for a sweep of ``flights`` (threads in this process for a small
+    one, :data:`THREADS_MAX_FLIGHTS`), or whenever ``workers`` are asked for."""
+    return workers is not None or flights > THREADS_MAX_FLIGHTS
+
+
+def client_for(spec: SweepSpec, workers: int | None = None):
+    """(Client, description) of the LocalCluster for ``spec`` (:func:`wants_processes`)."""
+    flights = flight_count(spec)
+    processes = wants_processes(flights, workers)
+    c = local_client(workers, processes)
+    if processes:
+        return c, f"a LocalCluster of {len(c.scheduler_info()['workers'])} worker processes"
+    threads = sum(w["nthreads"] for w in c.scheduler_info()["workers"].values())
+    return c, (f"a LocalCluster of {threads} threads in this process ({flights} flights: "
+               f"too few for worker processes to pay for their start)")
 
 
 def run_sweep(spec: SweepSpec, out: str | Path, client=None, resume: bool = False,
