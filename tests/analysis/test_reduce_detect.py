@@ -6,6 +6,7 @@ import numpy as np
 import pytest
 from agility_metrics.reduction import reduce_inputs
 from agility_metrics.reduction.detect import detect, runs
+from agility_sim.events import CLOSING_NAMES
 from support import synth
 
 pytestmark = pytest.mark.slow
@@ -21,7 +22,7 @@ def test_each_maneuver_is_found_once(name):
     assert [p.maneuver for p in points] == [name]
     p = points[0]
     start = next(e["time_s"] for e in events if e["event"] == "START")
-    end = next(e["time_s"] for e in events if e["event"] in ("END", "ABORT"))
+    end = next(e["time_s"] for e in events if e["event"] in CLOSING_NAMES)
     assert p.start_s <= start + 1.0 and p.end_s >= end - 0.05
     assert not p.flags, p.flags
 

@@ -131,7 +131,7 @@ def test_cli_mach_limit(tmp_path):
     rc, d = _fly_json(["max_accel", "--aircraft", str(path), "--mach", "0.8"])
     assert rc == 1
     assert d["completed"] is False and d["end_reason"] == "Mach limit reached"
-    assert d["events"][-1]["event"] == "ABORT"
+    assert d["events"][-1]["event"] == "LIMIT"
     assert 0.84 < d["trajectory"]["mach"] < 0.85
 
 

@@ -60,7 +60,7 @@ def test_graph_reproduces_the_headless_run(records, index):
     assert rec.name == name
     assert_history_equal(h, rec.history, name)
     got = [{"time_s": e.time_s, "step": int(e.step), "phase": e.phase,
-            "event": ("START", "PHASE", "CAPTURE", "END", "ABORT")[e.event],
+            "event": EventKind(e.event).name,
             "reason": e.reason} for e in rec.events]
     assert got == ev
 
@@ -71,7 +71,7 @@ def test_live_metrics_agree_with_headless(run, index):
 
     result, _ = run
     _, _, expected = headless_of(ENTRIES[index])
-    assert result.completed(index) or any(e.event == EventKind.ABORT for e in result.events[index])
+    assert result.completed(index) or any(e.event == EventKind.LIMIT for e in result.events[index])
     live = results_from_msgs(result.metrics(index).values())
     assert_metrics_agree(expected, live, f"live {CARD[index]}")
 
@@ -96,10 +96,10 @@ def test_every_metric_node_reports_every_maneuver(run):
 
 
 def test_a_run_ended_by_a_limit_is_flown_like_headless(run, records):
-    """The dive ends on the ground: ABORT, and the flagged last state is in the history."""
+    """The dive ends on the ground: LIMIT, and the flagged last state is in the history."""
     result, _ = run
     i = len(CARD) - 1
-    ends = [e for e in result.events[i] if e.event == EventKind.ABORT]
+    ends = [e for e in result.events[i] if e.event == EventKind.LIMIT]
     assert ends and ends[0].reason == "ground reached"
     assert int(records[i].history["flags"][-1]) & 128  # FLAG_GROUND
 

@@ -19,6 +19,7 @@ from agility_metrics.study.matrix import RunSpec
 from agility_metrics.study.records import BAG_SUBDIR, RunRecord, annotate, record_of
 from agility_sim.aircraft import load_aircraft
 from agility_sim.card import CardEntry
+from agility_sim.events import CLOSING_NAMES
 
 from agility_graph.launcher import METRIC_FAMILIES, run_card
 
@@ -55,7 +56,7 @@ def fly_spec(spec: RunSpec, aircraft_name: str, bags: Path, dt_s: float = 0.01,
     except ValueError as exc:
         return RunRecord(spec, "failed", str(exc), aircraft_name, dt_s, "graph", wall,
                          bag=BAG_SUBDIR)
-    ends = [e for e in events if e["event"] in ("END", "ABORT")]
+    ends = [e for e in events if e["event"] in CLOSING_NAMES]
     completed = bool(ends and ends[-1]["event"] == "END")
     reason = ends[-1]["reason"] if ends else "no END event in the bag"
     flown = Flown(spec, history, events, completed, reason, wall)

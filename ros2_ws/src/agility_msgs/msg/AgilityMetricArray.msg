@@ -1,5 +1,5 @@
 # All metrics one metric node computed for one maneuver, published once when the maneuver
-# completes (END or ABORT). It marks that node's metrics of that maneuver as complete.
+# completes (END, ABORT or LIMIT). It marks that node's metrics of that maneuver as complete.
 
 std_msgs/Header header                   # stamp = run sim time at which the maneuver completed [s, ns]
 string node                              # name of the metric node that computed them

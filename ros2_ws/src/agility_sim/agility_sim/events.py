@@ -11,24 +11,26 @@ from __future__ import annotations
 from collections.abc import Iterable, Sequence
 from enum import IntEnum
 
-from agility_sim.sim import END_REASONS
-
 
 class EventKind(IntEnum):
-    """What happened: the maneuver started, changed phase, captured a target, ended, or was
-    aborted (by a limit of the core or by the maneuver's time limit)."""
+    """What happened: the maneuver started, changed phase, captured a target, ended, was
+    aborted (its time limit, a restart, a bag that ends), or a limit of the core (Mach,
+    ground, speed: a state flagged FLAG_ENDED) ended it."""
 
     START = 0
     PHASE = 1
     CAPTURE = 2
     END = 3
     ABORT = 4
+    LIMIT = 5
 
 
 #: The names of the kinds, indexed by their value.
 EVENT_NAMES: tuple[str, ...] = tuple(k.name for k in EventKind)
 #: The kinds that close a maneuver.
-CLOSING = (EventKind.END, EventKind.ABORT)
+CLOSING = (EventKind.END, EventKind.ABORT, EventKind.LIMIT)
+#: Their names (in event dicts).
+CLOSING_NAMES = frozenset(k.name for k in CLOSING)
 
 
 def event_name(code: int) -> str:
@@ -38,7 +40,8 @@ def event_name(code: int) -> str:
 
 
 def is_closing(event) -> bool:
-    """True for the END or ABORT event of a maneuver (any object with an ``event`` code)."""
+    """True for the END, ABORT or LIMIT event of a maneuver (any object with an ``event``
+    code)."""
     return int(event.event) in CLOSING
 
 
@@ -54,18 +57,14 @@ def event_dicts(events: Iterable) -> list[dict]:
 
 
 def ended_by_limit(event) -> bool:
-    """True when a limit of the core (Mach, ground, speed) ended the maneuver.
-
-    The core then does not take the step, and its flagged last state comes one step later
-    with the same time. The event names the limit with the core's own text for the end flag
-    (:data:`agility_sim.sim.END_REASONS`, the one table of those texts), which is the only
-    field of an event that can carry it.
-    """
-    return int(event.event) == EventKind.ABORT and str(event.reason) in END_REASONS.values()
+    """True when a limit of the core (Mach, ground, speed) ended the maneuver: its LIMIT
+    event. The core then does not take the step, and its flagged last state comes one step
+    later with the same time."""
+    return int(event.event) == EventKind.LIMIT
 
 
 def final_step(event) -> int:
-    """The step of a maneuver's last state, from its END/ABORT event."""
+    """The step of a maneuver's last state, from its closing (END/ABORT/LIMIT) event."""
     return int(event.step) + (1 if ended_by_limit(event) else 0)
 
 

@@ -4,9 +4,9 @@ AircraftState, /clock, PoseStamped and Path (and the latched run description).
 Time: the node owns sim time. In ``lockstep`` mode (the default) it advances step k only
 once the command for step k has arrived, so a graph run is deterministic and equals the
 headless run. In ``realtime`` mode it steps on the wall clock at 1/dt and uses the latest
-command (late commands are counted). A maneuver ends on its END/ABORT event; the next one of
-the card starts from its own initial condition, with the run time (header stamps, /clock)
-continuing monotonically.
+command (late commands are counted). A maneuver ends on its closing event (END, ABORT,
+LIMIT); the next one of the card starts from its own initial condition, with the run time
+(header stamps, /clock) continuing monotonically.
 
 Parameters: aircraft (bundled name or YAML path), maneuvers (card entries, JSON), dt_s,
 mode, clock_period_s and pose_period_s (sim-time periods of /clock and the pose; 0 = every
@@ -23,6 +23,7 @@ import numpy as np
 from agility_msgs.msg import ManeuverEvent, PilotCommand
 from agility_sim.aircraft import load_aircraft
 from agility_sim.card import CardEntry, decode_entry, encode_entry, run_info
+from agility_sim.events import is_closing
 from agility_sim.maneuvers.runner import setup
 from agility_sim.state import FLAG_COMMAND_REJECTED
 from geometry_msgs.msg import PoseStamped
@@ -154,7 +155,7 @@ class FlightDynamics(GraphNode):
     def on_event(self, msg: ManeuverEvent) -> None:
         if not self.active or msg.maneuver_index != self.index:
             return
-        if msg.event in (ManeuverEvent.END, ManeuverEvent.ABORT):
+        if is_closing(msg):
             self.active = False
             self.publish_path(force=True)
             self.offset_ns = self.end_stamp_ns + seconds_to_ns(self.dt_s)

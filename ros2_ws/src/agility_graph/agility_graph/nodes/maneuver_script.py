@@ -3,7 +3,7 @@ same one the headless run uses) against the state stream, and publishes PilotCom
 ManeuverEvent.
 
 For each AircraftState of step k it runs the runner's update on the state's outputs and
-publishes the command for step k, then the events; when the maneuver ends (END or ABORT) it
+publishes the command for step k, then the events; when the maneuver ends (END, ABORT, LIMIT) it
 publishes no command, and the flight-dynamics node moves on to the next maneuver.
 
 Parameters: maneuvers (card entries, JSON), dt_s, and the handshake parameters.
@@ -11,9 +11,9 @@ Parameters: maneuvers (card entries, JSON), dt_s, and the handshake parameters.
 
 from __future__ import annotations
 
-from agility_msgs.msg import AircraftState, ManeuverEvent
+from agility_msgs.msg import AircraftState
 from agility_sim.card import decode_entry
-from agility_sim.events import EventKind
+from agility_sim.events import EventKind, is_closing
 from agility_sim.maneuvers.runner import Event, ManeuverRunner
 
 from agility_graph.convert import (
@@ -83,7 +83,7 @@ class ManeuverScript(GraphNode):
             self.cmd_pub.publish(command_msg(cmd, i, k, time_to_ns(msg.header.stamp)))
         self.publish_events(events, offset_ns)
         if self.done:
-            ends = [e for e in events if e.event in (ManeuverEvent.END, ManeuverEvent.ABORT)]
+            ends = [e for e in events if is_closing(e)]
             self.get_logger().info(f"maneuver {i} ({self.runner.maneuver.name}) ended at step "
                                    f"{k}: {ends[-1].reason if ends else ''}")
 

@@ -1,8 +1,8 @@
 """The live metric nodes: thin adapters over :func:`compute_maneuver_metrics`.
 
 Each node buffers the AircraftState stream and the ManeuverEvent stream of a maneuver and,
-when the maneuver completes (END or ABORT), calls the same function that the headless run
-and offline reduction call, on the buffered arrays, and publishes the metrics of its family:
+when the maneuver completes (END, ABORT or LIMIT), calls the same function that the headless
+run and offline reduction call, on the buffered arrays, and publishes the metrics of its family:
 one AgilityMetric each on ``/agility/metric`` and all of them together in one
 AgilityMetricArray on ``/agility/metrics`` (which marks them complete). The aircraft model
 and the maneuver parameters come from the latched run description, so a replay needs no
@@ -31,7 +31,7 @@ from agility_metrics.metrics.registry import NODE_FAMILIES, REGISTRY, node_famil
 from agility_msgs.msg import AgilityMetric, AgilityMetricArray, AircraftState, ManeuverEvent
 from agility_sim.card import aircraft_from_info, card_from_info
 from agility_sim.errors import InputRangeError
-from agility_sim.events import as_flown, event_dicts, final_step
+from agility_sim.events import as_flown, event_dicts, final_step, is_closing
 from std_msgs.msg import String
 
 from agility_graph.convert import history_from_msgs, metric_msg, ns_to_time, time_to_ns
@@ -74,7 +74,7 @@ class MetricNode(GraphNode):
         self.params: list[dict] = []
         self.states: dict[int, list] = {}  #: maneuver index -> states from step 0 on
         self.events: dict[int, list] = {}
-        self.ends: dict[int, int] = {}  #: maneuver index -> END/ABORT step
+        self.ends: dict[int, int] = {}  #: maneuver index -> its last state's step
         self.names: dict[int, str] = {}
         self.skipped: set[int] = set()
         self.done: set[int] = set()
@@ -122,7 +122,7 @@ class MetricNode(GraphNode):
                 continue
             self.events.setdefault(i, []).append(m)
             self.names[i] = str(m.maneuver)
-            if int(m.event) in (ManeuverEvent.END, ManeuverEvent.ABORT):
+            if is_closing(m):
                 self.ends[i] = final_step(m)
                 self.try_complete(i)
 

@@ -22,6 +22,7 @@ from __future__ import annotations
 import time
 
 from agility_metrics.bag import open_bag
+from agility_sim.events import is_closing
 from rclpy.duration import Duration
 
 from agility_graph.graph_node import GraphNode, run_node
@@ -101,7 +102,7 @@ class Player(GraphNode):
             return
         seg = self.segments[-1]
         events = [bag.decode(m) for m in seg if m.topic == EVENT.name]
-        if any(int(e.event) in (ManeuverEvent.END, ManeuverEvent.ABORT) for e in events):
+        if any(is_closing(e) for e in events):
             return
         states = [m for m in seg if m.topic == STATE.name]
         if not states:

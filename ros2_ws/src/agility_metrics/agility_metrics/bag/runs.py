@@ -62,9 +62,9 @@ def _state_columns(bag: Bag) -> dict[str, np.ndarray]:
 
 
 def _last_step(events: list, steps: np.ndarray, flags: np.ndarray) -> int:
-    """The step of the maneuver's last state, from its END/ABORT event: the event's step,
-    or one more when a limit ended the run (the core holds the time and the next state,
-    flagged FLAG_ENDED, is the last); -1 if the maneuver has no END/ABORT."""
+    """The step of the maneuver's last state, from its closing event (END, ABORT, LIMIT):
+    the event's step, or one more when a limit ended the run (the core holds the time and
+    the next state, flagged FLAG_ENDED, is the last); -1 if the maneuver has none."""
     ends = [int(e.step) for e in events if is_closing(e)]
     if not ends:
         return -1

@@ -1,15 +1,17 @@
 """Cross-check of the detected test points against recorded maneuver events and live metrics.
 
 The events never steer the reduction; they are compared with it afterwards. Each recorded
-maneuver (START to END/ABORT) is matched to the detected test point that overlaps it most;
-the report says whether the kinds agree and how far the detected start and end are from
-the recorded ones. Live AgilityMetric values of that maneuver are set beside the reduced
-ones: ``equal`` (to 1e-9 relative), ``close`` (1e-3) or ``differs``.
+maneuver (START to its closing END, ABORT or LIMIT) is matched to the detected test point
+that overlaps it most; the report says whether the kinds agree and how far the detected
+start and end are from the recorded ones. Live AgilityMetric values of that maneuver are
+set beside the reduced ones: ``equal`` (to 1e-9 relative), ``close`` (1e-3) or ``differs``.
 """
 
 from __future__ import annotations
 
 import math
+
+from agility_sim.events import CLOSING_NAMES
 
 EQUAL_REL = 1e-9
 CLOSE_REL = 1e-3
@@ -27,7 +29,7 @@ def event_groups(events: list[dict]) -> list[dict]:
             groups.append(cur)
         cur["events"].append(e)
         cur["end_s"] = e["time_s"]
-        if e["event"] in ("END", "ABORT"):
+        if e["event"] in CLOSING_NAMES:
             cur["outcome"] = e["event"]
     return groups
 

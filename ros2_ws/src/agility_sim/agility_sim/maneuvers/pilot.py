@@ -9,7 +9,7 @@ flight (pilot, step, outputs) without returning to Python.
 
 Each aircraft is flown on its own, exactly as if alone in the batch: its segment, timers,
 law memory and segment-start outputs are its own. Events are recorded with a sort key
-(row, group, segment, aircraft) that orders them as a batch lists them: the aborts at the
+(row, group, segment, aircraft) that orders them as a batch lists them: the ends at the
 limits by aircraft, then the time-limit aborts, then the segment changes by segment and
 aircraft.
 """
@@ -50,8 +50,9 @@ POWER = 1
 AFTER, HEADING_CHANGE, BANK_CAPTURED, SPEED_REGAINED, CAS_GAIN, GAMMA_AT_LEAST, UNLOADED, \
     INPUTS_SETTLED, PITCH_CAPTURED = range(1, 10)
 # event kinds (agility_sim.events), groups and reasons
-EV_PHASE, EV_CAPTURE, EV_END, EV_ABORT = (int(k) for k in (EventKind.PHASE, EventKind.CAPTURE,
-                                                           EventKind.END, EventKind.ABORT))
+EV_PHASE, EV_CAPTURE, EV_END, EV_ABORT, EV_LIMIT = (
+    int(k) for k in (EventKind.PHASE, EventKind.CAPTURE, EventKind.END, EventKind.ABORT,
+                     EventKind.LIMIT))
 GROUP_ENDED, GROUP_TIMEOUT, GROUP_SEGMENT = 0, 1, 2
 REASON_TRIGGER, REASON_FLAGS, REASON_TIME = 0, 1, 2
 #: event record columns: row, group, segment, aircraft, order within, kind, phase segment,
@@ -256,7 +257,7 @@ def pilot_one(prog, i, o, start, seg0, prev, have_prev, segment, done, timers, m
         flags = int(o[O_FLAGS, i])
         j = segment[i]
         if (flags & FLAG_ENDED) != 0:
-            n_events = _event(events, n_events, row, GROUP_ENDED, 0, i, 0, EV_ABORT, j,
+            n_events = _event(events, n_events, row, GROUP_ENDED, 0, i, 0, EV_LIMIT, j,
                               REASON_FLAGS, flags)
             done[i] = True
         elif o[O_T, i] - start[O_T, i] >= max_time_s - 1e-9:

@@ -13,7 +13,7 @@ from typing import NamedTuple
 import numpy as np
 
 from agility_sim.aircraft import Aircraft
-from agility_sim.events import EventKind
+from agility_sim.events import EventKind, is_closing
 from agility_sim.maneuvers import pilot
 from agility_sim.maneuvers.library import Maneuver
 from agility_sim.sim import N_OUTPUTS, Outputs, Simulation, end_reason
@@ -73,7 +73,7 @@ class ManeuverRunner:
 
     @property
     def done(self) -> np.ndarray:
-        """Whether each aircraft's maneuver has ended (END or ABORT)."""
+        """Whether each aircraft's maneuver has ended (END, ABORT or LIMIT)."""
         return self._state["done"].reshape(self.shape)
 
     def start(self, out: Outputs) -> list[Event]:
@@ -261,7 +261,7 @@ def fly(maneuver: Maneuver, aircraft: Aircraft, dt_s: float = 0.01, mach=None,
     completed = np.zeros(n, dtype=bool)
     reasons = [""] * n
     for e in events:
-        if e.event in (EventKind.END, EventKind.ABORT):
+        if is_closing(e):
             completed[e.index] = e.event == EventKind.END
             reasons[e.index] = e.reason
     return FlightRun(maneuver, aircraft, dt_s, history, events, end_step.reshape(shape),
