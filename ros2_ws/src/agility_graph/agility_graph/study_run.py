@@ -16,7 +16,15 @@ from pathlib import Path
 from agility_metrics.bag.runs import read_events, read_history
 from agility_metrics.study.headless import Flown
 from agility_metrics.study.matrix import RunSpec
-from agility_metrics.study.records import BAG_SUBDIR, RunRecord, annotate, record_of
+from agility_metrics.study.records import (
+    BAG_SUBDIR,
+    FAILURE_GRAPH,
+    FAILURE_RUN,
+    RunRecord,
+    annotate,
+    failed,
+    record_of,
+)
 from agility_sim.aircraft import load_aircraft
 from agility_sim.card import CardEntry
 from agility_sim.events import CLOSING_NAMES
@@ -30,7 +38,7 @@ FAMILIES: tuple[str, ...] | None = None
 def fly_spec(spec: RunSpec, aircraft_name: str, bags: Path, dt_s: float = 0.01,
              families: tuple[str, ...] | None = None) -> RunRecord:
     """Fly ``spec`` through the graph; the run's record (status failed if the graph was not
-    healthy or the maneuver produced no data)."""
+    healthy, FAILURE_GRAPH, or the maneuver produced no data, FAILURE_RUN)."""
     run_dir = Path(bags) / spec.run_id
     bag = run_dir / BAG_SUBDIR
     if bag.exists():
@@ -48,14 +56,14 @@ def fly_spec(spec: RunSpec, aircraft_name: str, bags: Path, dt_s: float = 0.01,
     if result.interrupted:
         problems.append("interrupted")
     if problems or not bag.exists():
-        return RunRecord(spec, "failed", "; ".join(problems) or "no bag recorded", aircraft_name,
-                         dt_s, "graph", wall, bag=BAG_SUBDIR if bag.exists() else "")
+        return failed(spec, "; ".join(problems) or "no bag recorded", FAILURE_GRAPH,
+                      aircraft_name, "graph", dt_s, wall, BAG_SUBDIR if bag.exists() else "")
     try:
         history = read_history(bag)
         events = read_events(bag)
     except ValueError as exc:
-        return RunRecord(spec, "failed", str(exc), aircraft_name, dt_s, "graph", wall,
-                         bag=BAG_SUBDIR)
+        return failed(spec, str(exc), FAILURE_RUN, aircraft_name, "graph", dt_s, wall,
+                      BAG_SUBDIR)
     ends = [e for e in events if e["event"] in CLOSING_NAMES]
     completed = bool(ends and ends[-1]["event"] == "END")
     reason = ends[-1]["reason"] if ends else "no END event in the bag"
@@ -64,6 +72,6 @@ def fly_spec(spec: RunSpec, aircraft_name: str, bags: Path, dt_s: float = 0.01,
     rec = record_of(flown, aircraft_name, "graph", dt_s, aircraft=ac,
                     bag=BAG_SUBDIR)
     if len(history["time_s"]) < 2:
-        rec.status, rec.reason = "failed", "no state recorded"
+        rec.status, rec.reason, rec.failure = "failed", "no state recorded", FAILURE_RUN
     annotate(bag, rec)
     return rec

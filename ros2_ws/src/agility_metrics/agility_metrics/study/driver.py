@@ -19,7 +19,15 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from agility_metrics.study.matrix import RunSpec
-from agility_metrics.study.records import RunRecord, is_finished, record_of, write_record
+from agility_metrics.study.records import (
+    FAILURE_GRAPH,
+    FAILURE_RUN,
+    RunRecord,
+    failed,
+    is_finished,
+    record_of,
+    write_record,
+)
 
 #: flies one run through the node graph: (spec, aircraft name, bags dir, dt [s]) -> record
 GraphFlyer = Callable[[RunSpec, str, Path, float], RunRecord]
@@ -28,10 +36,9 @@ GraphFlyer = Callable[[RunSpec, str, Path, float], RunRecord]
 DOMAIN_RANGE = range(1, 102)
 
 
-#: graph attempts per run (a graph-level failure is retried in another domain)
+#: graph attempts per run (a failure of the graph, FAILURE_GRAPH, is retried in another
+#: domain)
 GRAPH_ATTEMPTS = 2
-#: reasons of graph-level failures (launcher crash/missing reports; study_run's wording)
-TRANSIENT = ("discovery", "node ", "metrics missing", "no bag recorded", "interrupted")
 
 
 #: Most worker processes per CPU: the runs are CPU-bound (graph runs a little less)
@@ -67,10 +74,6 @@ class Outcome:
     wall_s: float
 
 
-def _failed(spec: RunSpec, aircraft: str, mode: str, reason: str) -> RunRecord:
-    return RunRecord(spec, "failed", reason, aircraft, 0.0, mode, 0.0)
-
-
 def headless_worker(specs: Sequence[RunSpec], aircraft_name: str, bags: str, dt_s: float,
                     write_bags: bool = True) -> list[Outcome]:
     """Fly one batch headless, measure and record each run (in a worker process)."""
@@ -91,12 +94,14 @@ def headless_worker(specs: Sequence[RunSpec], aircraft_name: str, bags: str, dt_
     out = []
     for s, f in zip(specs, flown, strict=True):
         if isinstance(f, Exception):
-            rec = _failed(s, aircraft_name, "headless", f"{type(f).__name__}: {f}")
+            rec = failed(s, f"{type(f).__name__}: {f}", FAILURE_RUN, aircraft_name,
+                         "headless")
         else:
             try:
                 rec = record_of(f, aircraft_name, "headless", dt_s, aircraft=ac)
             except Exception as exc:  # noqa: BLE001
-                rec = _failed(s, aircraft_name, "headless", f"{type(exc).__name__}: {exc}")
+                rec = failed(s, f"{type(exc).__name__}: {exc}", FAILURE_RUN, aircraft_name,
+                             "headless")
                 traceback.print_exc(file=sys.stderr)
             if write_bags and rec.status != "failed":
                 from agility_metrics.study.records import write_bag
@@ -120,9 +125,10 @@ def graph_worker(spec: RunSpec, aircraft_name: str, bags: str, dt_s: float, fly:
         for attempt in range(GRAPH_ATTEMPTS):
             try:
                 rec = fly(spec, aircraft_name, Path(bags), dt_s)
-            except Exception as exc:  # noqa: BLE001
-                rec = _failed(spec, aircraft_name, "graph", f"{type(exc).__name__}: {exc}")
-            if rec.status != "failed" or not rec.reason.startswith(TRANSIENT):
+            except Exception as exc:  # noqa: BLE001 - an error of the flyer: the run's own
+                rec = failed(spec, f"{type(exc).__name__}: {exc}", FAILURE_RUN, aircraft_name,
+                             "graph")
+            if rec.status != "failed" or rec.failure != FAILURE_GRAPH:
                 break
             # a graph-level failure (discovery timeout under load or another graph in the
             # domain, a node that crashed or would not stop) is tried once more, in another
@@ -208,8 +214,8 @@ def run_matrix(specs: Sequence[RunSpec], bags: str | Path, aircraft: str = "f99a
                 except Exception as exc:  # noqa: BLE001 - a crashed worker fails its runs
                     got = []
                     for s in runs:
-                        write_record(bags, _failed(s, aircraft, "headless" if headless else
-                                                   "graph", f"worker crashed: {exc}"))
+                        write_record(bags, failed(s, f"worker crashed: {exc}", FAILURE_GRAPH,
+                                                  aircraft, "headless" if headless else "graph"))
                         got.append(Outcome(s.run_id, "failed", f"worker crashed: {exc}", 0.0))
                 for o in got:
                     outcomes.append(o)

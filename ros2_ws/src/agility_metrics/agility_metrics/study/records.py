@@ -28,6 +28,13 @@ HISTORY_FILE = "history.npz"
 FORMAT_VERSION = 1
 BAG_SUBDIR = "bag"
 STUDY_KEY = "agility.study"
+#: What a failed run failed on: the machinery around it (in the node graph a node crashed,
+#: stalled or would not stop, discovery timed out, metrics or the bag are missing, the run
+#: was interrupted; or its worker process died), which the study tries once more in graph
+#: mode, or the run itself (its flight, data or measurement), which it does not. Records
+#: written before the class existed have none ('').
+FAILURE_GRAPH, FAILURE_RUN = "graph", "run"
+FAILURES = ("", FAILURE_GRAPH, FAILURE_RUN)
 
 
 @dataclass
@@ -47,12 +54,21 @@ class RunRecord:
     outputs: dict[str, float] = field(default_factory=dict)  #: trajectory outputs (SI)
     bag: str = ""  #: the rosbag2 directory (relative to the run directory), if written
     history_source: str = ""  #: where a read record's history came from (bag / npz)
+    failure: str = ""  #: a failed run's class (FAILURE_GRAPH / FAILURE_RUN), else ''
 
     def meta(self) -> dict:
         return {"format": FORMAT_VERSION, "spec": self.spec.to_json(), "status": self.status,
-                "reason": self.reason, "aircraft": self.aircraft, "dt_s": self.dt_s,
-                "mode": self.mode, "wall_s": self.wall_s, "events": self.events,
-                "metrics": self.metrics, "outputs": self.outputs, "bag": self.bag}
+                "reason": self.reason, "failure": self.failure, "aircraft": self.aircraft,
+                "dt_s": self.dt_s, "mode": self.mode, "wall_s": self.wall_s,
+                "events": self.events, "metrics": self.metrics, "outputs": self.outputs,
+                "bag": self.bag}
+
+
+def failed(spec: RunSpec, reason: str, failure: str, aircraft: str, mode: str,
+           dt_s: float = 0.0, wall_s: float = 0.0, bag: str = "") -> RunRecord:
+    """The record of a run that produced no result, with its failure class."""
+    return RunRecord(spec, "failed", reason, aircraft, dt_s, mode, wall_s, bag=bag,
+                     failure=failure)
 
 
 def run_dir(root: str | Path, run_id: str) -> Path:
@@ -101,7 +117,8 @@ def read_record(d: str | Path, with_history: bool = True, prefer_bag: bool = Tru
                         float(meta["wall_s"]), history, meta.get("events", []),
                         meta.get("metrics", {}),
                         {k: (math.nan if v is None else float(v))
-                         for k, v in meta.get("outputs", {}).items()}, meta.get("bag", ""))
+                         for k, v in meta.get("outputs", {}).items()}, meta.get("bag", ""),
+                        failure=meta.get("failure", ""))
     except KeyError as exc:
         raise ValueError(f"{d / RECORD_FILE}: no {exc.args[0]!r} entry") from None
     except (TypeError, AttributeError, ValueError) as exc:
@@ -124,6 +141,9 @@ def _read_meta(f: Path) -> dict:
                          "object)")
     if meta.get("bag") is not None and not isinstance(meta.get("bag"), str):
         raise ValueError(f"{f}: malformed run record ('bag' is not a path)")
+    if meta.get("failure", "") not in FAILURES:
+        raise ValueError(f"{f}: malformed run record ('failure' is {meta['failure']!r}; "
+                         f"allowed: {', '.join(repr(x) for x in FAILURES)})")
     return meta
 
 

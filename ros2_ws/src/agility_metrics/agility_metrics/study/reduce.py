@@ -9,7 +9,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from agility_metrics.study.records import RunRecord, list_runs, read_record
+from agility_metrics.study.records import FAILURE_RUN, RunRecord, list_runs, read_record
 from agility_metrics.study.results import ResultSet
 
 
@@ -49,5 +49,6 @@ def load_results(bags: str | Path, reduce: bool = True,
             except Exception as exc:  # noqa: BLE001 - one bad run is reported, not fatal
                 problems.append(f"{d}: cannot reduce ({type(exc).__name__}: {exc})")
                 rec.status, rec.reason = "failed", f"reduction failed: {exc}"
+                rec.failure = FAILURE_RUN
         records.append(rec)
     return ResultSet(records), problems
