@@ -62,7 +62,7 @@ def test_trim_normal_solves_the_normal_force(basis):
     mach = np.array([0.3, 0.5, 0.8])
     q = np.array([8_000.0, 20_000.0, 40_000.0])
     n = np.array([1.0, 3.0, 7.0])
-    a = aerodynamics.trim_normal(ac, q, mach, n, W, 0.0, S, T)
+    a = aerodynamics.trim_normal(ac, 3000.0, q, mach, n, W, 0.0, S, T)
     cla = ac.aero_coefficients(mach)[0][0]
     alpha = a.angle_of_attack_rad
     np.testing.assert_allclose(cla * alpha * q * S + T * np.sin(alpha), n * W, rtol=1e-12)

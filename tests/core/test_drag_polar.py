@@ -27,10 +27,10 @@ def test_polar_table_replaces_the_parabola_by_hand():
     cl = 1.5  # halfway between the 1.0 and 2.0 rows, Mach halfway: mean of four corners
     n = cl * q * s / w
     st = aerodynamics.trim_coefficients(coef, clamped, q, n, w, 0.0, s, None, ac.drag_polar,
-                                        mach)
+                                        mach, 3000.0)
     assert st.drag_coefficient == pytest.approx((0.10 + 0.14 + 0.40 + 0.50) / 4, rel=1e-12)
     neg = aerodynamics.trim_coefficients(coef, clamped, q, -n, w, 0.0, s, None,
-                                         ac.drag_polar, mach)
+                                         ac.drag_polar, mach, 3000.0)
     assert neg.drag_coefficient == pytest.approx(st.drag_coefficient, rel=1e-12)
     base = aerodynamics.trim_coefficients(coef, clamped, q, n, w, 0.0, s)
     cla, _, cd0, k, _ = coef
@@ -117,3 +117,48 @@ def test_cl_max_altitude_table_shape_is_checked():
     data["aerodynamics"]["cl_max"]["altitude"]["units"] = "s"
     with pytest.raises(AircraftFileError, match="cl_max.altitude.units"):
         parse_aircraft(data, "bad.yaml")
+
+
+def test_polar_by_altitude_is_linear_between_layers_and_flies():
+    """A polar with altitude layers: halfway between two layers the drag is their mean, a
+    single-layer polar ignores altitude, an altitude outside the layers is clamped and
+    flagged, and the point metrics and the compiled simulator use it."""
+    from agility_metrics.point import level_forces
+    from agility_sim.maneuvers import build_maneuver, fly
+
+    layer = [[0.02, 0.04], [0.10, 0.14], [0.40, 0.50]]
+    data = _f99a_data()
+    data["aerodynamics"]["drag_polar"] = {
+        "units": "-", "lift_coefficient": [0.0, 1.0, 2.0], "mach": [0.0, 2.0],
+        "altitude": {"units": "ft", "values": [0.0, 20000.0]},
+        "values": [layer, [[2 * v for v in row] for row in layer]]}
+    ac = parse_aircraft(data, "layers")
+    flat = _f99a_data()
+    flat["aerodynamics"]["drag_polar"] = {"units": "-", "lift_coefficient": [0.0, 1.0, 2.0],
+                                          "mach": [0.0, 2.0], "values": layer}
+    one = parse_aircraft(flat, "one layer")
+    h10 = 10000.0 * 0.3048
+    (mid,), c = ac.drag_polar.fields(h10, 1.5, 1.0)
+    (base,), c1 = one.drag_polar.fields(12345.0, 1.5, 1.0)
+    assert float(mid) == pytest.approx(1.5 * float(base), rel=1e-12) and not c and not c1
+    (top,), c_top = ac.drag_polar.fields(30000.0 * 0.3048, 1.5, 1.0)
+    assert float(top) == pytest.approx(2 * float(base), rel=1e-12) and bool(c_top)
+    # the point metrics' drag at 10,000 ft, by hand from the mean layer (the F-99A's polar is
+    # on the normal-force coefficient C_N = n W / (q S))
+    assert ac.drag_on_normal_force
+    lf = level_forces(ac, h10, 0.6, 2.0)
+    qs = float(lf.dynamic_pressure_pa) * ac.wing_area_m2
+    (cd_mid,), _ = ac.drag_polar.fields(h10, 2.0 * ac.weight_n / qs, 0.6)
+    assert float(lf.drag_n) == pytest.approx(float(cd_mid) * qs, rel=1e-9)
+    with pytest.raises(ValueError, match="altitude_m"):
+        coef, clamped = ac.aero.fields(0.6)
+        aerodynamics.trim_coefficients(coef, clamped, 2e4, 1.0, ac.weight_n, 0.0,
+                                       ac.wing_area_m2, None, ac.drag_polar, 0.6)
+    # the simulator's drag along a flight is the layered table's at each state's altitude
+    run = fly(build_maneuver("combat_cycle", {"max_time_s": 5.0}), ac, mach=np.array([0.5]),
+              altitude_ft=np.array([8000.0]))
+    hist = run.single(0)
+    qs = hist["dynamic_pressure_pa"] * ac.wing_area_m2
+    c_n = np.abs(hist["normal_load_factor"] * hist["weight_n"]) / qs
+    (cd,), _ = ac.drag_polar.fields(hist["altitude_m"], c_n, hist["mach"])
+    np.testing.assert_allclose(hist["drag_n"], cd * qs, rtol=1e-9)

@@ -29,7 +29,7 @@ import numpy as np
 
 from agility_sim.aircraft import Aircraft
 from agility_sim.jit import flat_broadcast, inline, kernel
-from agility_sim.tables import locate2, value2
+from agility_sim.tables import locate3, value3
 
 _NEWTON_STEPS = 4
 
@@ -154,11 +154,12 @@ def load_factor_limits(ac: Aircraft, altitude_m, dynamic_pressure_pa, mach, weig
 
 @kernel
 def trim_at(cla, cd0, k, cdsb, dynamic_pressure_pa, load_factor, weight_n, speedbrake,
-            wing_area_m2, thrust_n, normal_force, polar, polar_at, mach):
+            wing_area_m2, thrust_n, normal_force, polar, polar_at, mach, altitude_m):
     """(alpha, C_L, C_D, lift, drag, polar clamped) at one point (:func:`trim_coefficients`);
     ``normal_force``: the polar is on C_N (``thrust_n`` used), else on C_L. ``polar_at``
-    >= 0: a tabulated clean polar C_D(|C|, Mach) packed at ``polar[polar_at:]``
-    (agility_sim.tables) replaces C_D0 + K C^2, looked up at ``mach``."""
+    >= 0: a tabulated clean polar C_D(|C|, Mach) (per altitude where it has layers),
+    packed at ``polar[polar_at:]`` (agility_sim.tables.LayeredTable2D), replaces
+    C_D0 + K C^2, looked up at ``mach`` and ``altitude_m``."""
     qs = dynamic_pressure_pa * wing_area_m2
     cl = load_factor * weight_n / qs
     alpha = cl / cla
@@ -167,17 +168,17 @@ def trim_at(cla, cd0, k, cdsb, dynamic_pressure_pa, load_factor, weight_n, speed
     if polar_at < 0:
         cd = cd0 + k * (c * c) + cdsb * speedbrake
     else:
-        cell, tx, ty, clamped = locate2(polar, polar_at, abs(c), mach)
-        cd = value2(polar, polar_at, 0, cell, tx, ty) + cdsb * speedbrake
+        i, tw, cell, tx, ty, clamped = locate3(polar, polar_at, altitude_m, abs(c), mach)
+        cd = value3(polar, polar_at, i, tw, cell, tx, ty) + cdsb * speedbrake
     return alpha, cl, cd, qs * cl, qs * cd, clamped
 
 
 @kernel
-def _trim(coef, q, n, w, sb, s, t, normal_force, polar, polar_at, mach, out, clamped):
+def _trim(coef, q, n, w, sb, s, t, normal_force, polar, polar_at, mach, h, out, clamped):
     for i in range(q.size):
         (out[0, i], out[1, i], out[2, i], out[3, i], out[4, i],
          clamped[i]) = trim_at(coef[0, i], coef[2, i], coef[3, i], coef[4, i], q[i], n[i], w[i],
-                               sb[i], s[i], t[i], normal_force, polar, polar_at, mach[i])
+                               sb[i], s[i], t[i], normal_force, polar, polar_at, mach[i], h[i])
 
 
 _NO_POLAR = np.zeros(1)
@@ -185,29 +186,33 @@ _NO_POLAR = np.zeros(1)
 
 def trim_coefficients(coefficients, clamped, dynamic_pressure_pa, load_factor, weight_n,
                       speedbrake, wing_area_m2, thrust_n=None, polar=None,
-                      mach=None) -> AeroState:
+                      mach=None, altitude_m=None) -> AeroState:
     """Lift L = N_z W, alpha from the linear lift curve, drag from the parabolic polar, with
     the AERO_FIELDS coefficients at the Mach already looked up. ``thrust_n`` given means the
     polar is on the normal-force coefficient C_N (pass it when the aircraft's basis is
     normal_force). ``polar`` (the aircraft's ``drag_polar``, a table of C_D against |C| and
-    Mach) replaces C_D0 + K C^2 when given, looked up at ``mach``."""
+    Mach, per altitude where it has layers) replaces C_D0 + K C^2 when given, looked up at
+    ``mach`` and ``altitude_m``."""
     normal_force = thrust_n is not None
+    if polar is not None and polar.w is not None and altitude_m is None:
+        raise ValueError("a drag polar with altitude layers needs altitude_m")
     shape, flat = flat_broadcast(*coefficients, dynamic_pressure_pa, load_factor, weight_n,
                                  speedbrake, wing_area_m2, 0.0 if thrust_n is None else thrust_n,
-                                 0.0 if mach is None else mach)
+                                 0.0 if mach is None else mach,
+                                 0.0 if altitude_m is None else altitude_m)
     coef = np.stack(flat[:5])
     out = np.empty((5, coef.shape[1]))
     polar_clamped = np.zeros(coef.shape[1], dtype=bool)
     blob, at = (_NO_POLAR, -1) if polar is None else (polar.blob, 0)
-    _trim(coef, *flat[5:11], normal_force, blob, at, flat[11], out, polar_clamped)
+    _trim(coef, *flat[5:11], normal_force, blob, at, flat[11], flat[12], out, polar_clamped)
     alpha, cl, cd, lift, drag = (row.reshape(shape) for row in out)
     if polar is not None:
         clamped = clamped | polar_clamped.reshape(shape)
     return AeroState(alpha, cl, cd, lift, drag, clamped)
 
 
-def trim_normal(ac: Aircraft, dynamic_pressure_pa, mach, normal_load_factor, weight_n,
-                speedbrake, wing_area_m2, thrust_n) -> AeroState:
+def trim_normal(ac: Aircraft, altitude_m, dynamic_pressure_pa, mach, normal_load_factor,
+                weight_n, speedbrake, wing_area_m2, thrust_n) -> AeroState:
     """:func:`trim_coefficients` at a total normal load factor (L + T sin(alpha))/W: the N_z
     for it by :func:`lift_for_normal`, converged; the aircraft's polar basis applied."""
     coefficients, clamped = ac.aero.fields(mach)
@@ -217,4 +222,4 @@ def trim_normal(ac: Aircraft, dynamic_pressure_pa, mach, normal_load_factor, wei
     return trim_coefficients(coefficients, clamped, dynamic_pressure_pa, lift_factor, weight_n,
                              speedbrake, wing_area_m2,
                              thrust_n if ac.drag_on_normal_force else None,
-                             ac.drag_polar, mach)
+                             ac.drag_polar, mach, altitude_m)

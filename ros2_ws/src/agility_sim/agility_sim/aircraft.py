@@ -14,7 +14,7 @@ import numpy as np
 
 from agility_sim.errors import AircraftFileError, UnknownNameError
 from agility_sim.input_files import MAX_YAML_BYTES, InputFileError, read_text
-from agility_sim.tables import Table1D, Table2D
+from agility_sim.tables import LayeredTable2D, Table1D, Table2D
 from agility_sim.units import TO_SI, UNIT_KINDS
 from agility_sim.yaml_doc import YamlError, load_yaml
 
@@ -34,6 +34,7 @@ FIELD_KINDS = {
     "aerodynamics.lift_curve_slope": "per angle",
     **{f"aerodynamics.{f}": "dimensionless" for f in AERO_FIELDS[1:]},
     "aerodynamics.drag_polar": "dimensionless", "aerodynamics.cl_max.altitude": "length",
+    "aerodynamics.drag_polar.altitude": "length",
     "propulsion.altitude": "length",
     **{f"propulsion.{f}": "force" for f in THRUST_FIELDS},
     "propulsion.tsfc_max": "rate", "propulsion.tsfc_mil": "rate",
@@ -74,9 +75,9 @@ class Aircraft:
     #: One of INDUCED_DRAG_BASES; optional in the file (``aerodynamics.induced_drag_basis``),
     #: default "lift".
     induced_drag_basis: str = "lift"
-    #: Optional tabulated clean polar C_D(|C|, Mach) replacing C_D0 + K C^2
-    #: (``aerodynamics.drag_polar``); None: the parabolic polar.
-    drag_polar: Table2D | None = None
+    #: Optional tabulated clean polar C_D(|C|, Mach), per altitude [m] where the file gives
+    #: layers (``aerodynamics.drag_polar``), replacing C_D0 + K C^2; None: the parabola.
+    drag_polar: LayeredTable2D | None = None
     #: Optional C_Lmax(altitude [m], Mach) (``aerodynamics.cl_max`` with an ``altitude``
     #: axis); the ``cl_max`` row of ``aero`` is then NaN: read C_Lmax by :meth:`cl_max`.
     cl_max_altitude: Table2D | None = None
@@ -267,8 +268,14 @@ def parse_aircraft(data: object, source: str, text: str = "") -> Aircraft:
     if "drag_polar" in (data.get("aerodynamics") or {}):
         c_axis = r.axis("aerodynamics.drag_polar.lift_coefficient", 0.0, 10.0)
         m_axis = r.axis("aerodynamics.drag_polar.mach", 0.0, 10.0)
-        polar = Table2D(c_axis, m_axis, r.table("aerodynamics.drag_polar",
-                                                (c_axis.size, m_axis.size), 0.0, 5.0))
+        alt_p = None
+        shape_p = (c_axis.size, m_axis.size)
+        node = data["aerodynamics"]["drag_polar"]
+        if isinstance(node, dict) and "altitude" in node:
+            alt_p = r.axis("aerodynamics.drag_polar.altitude", -2000.0, 100000.0)
+            shape_p = (alt_p.size, *shape_p)
+        polar = LayeredTable2D(alt_p, c_axis, m_axis,
+                               r.table("aerodynamics.drag_polar", shape_p, 0.0, 5.0))
 
     alt = r.axis("propulsion.altitude", -2000.0, 100000.0)
     mach_prop = r.axis("propulsion.mach", 0.0, 10.0)

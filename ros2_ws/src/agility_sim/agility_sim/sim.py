@@ -125,11 +125,11 @@ def _stage(model, tscale, area, clscale, nscale, v, gam, psi, h, w, n, thr, sb, 
     """One RK4 stage: atmosphere -> propulsion -> aerodynamics -> equations of motion, the
     load factor held within the available one at this stage. (7 rates, clamped)."""
     air = air_at(model, h, v, thr, w, tscale, area, n < 0.0, clscale, nscale)
-    return _stage_at(model, air, area, v, gam, psi, w, n, sb, cmu, smu)
+    return _stage_at(model, air, area, v, gam, psi, h, w, n, sb, cmu, smu)
 
 
 @kernel
-def _stage_at(model, air, area, v, gam, psi, w, n, sb, cmu, smu):
+def _stage_at(model, air, area, v, gam, psi, h, w, n, sb, cmu, smu):
     """:func:`_stage` with the air data (model.air_at) at its point given. The negative
     structural limit in them may be left out for N_z >= 0, where it never binds."""
     rho, _, mach, coef, t, fuel, clamped, limits = air
@@ -139,7 +139,7 @@ def _stage_at(model, air, area, v, gam, psi, w, n, sb, cmu, smu):
     q = qs / area
     alpha, _, _, _, drag, _ = trim_at(coef[0], coef[2], coef[3], coef[4], q, n, w, sb, area, t,
                                       constant(model, NORMAL_FORCE) != 0.0, model,
-                                      int(model[POLAR]), mach)
+                                      int(model[POLAR]), mach, h)
     return rates_at(v, gam, psi, w, cmu, smu, n, t, drag, alpha, fuel), clamped
 
 
@@ -187,7 +187,7 @@ def step_one(model, s, c, d, i, dt, out):
     cm1, sm1 = np.cos(bank1), np.sin(bank1)
 
     half = 0.5 * dt
-    k1, c1 = _stage_at(model, air0, area, v0, gam0, psi0, w0, n0, sb0, cm0, sm0)
+    k1, c1 = _stage_at(model, air0, area, v0, gam0, psi0, h0, w0, n0, sb0, cm0, sm0)
     k2, c2 = _stage(model, tscale, area, clscale, nscale, v0 + half * k1[0],
                     gam0 + half * k1[1], psi0 + half * k1[2], h0 + half * k1[5],
                     w0 + half * k1[6], n_m, thr_m, sb_m, cmm, smm)
@@ -291,7 +291,7 @@ def outputs_one(model, s, d, i, o):
     q = 0.5 * rho * (v * v)
     a, _, _, lift, drag, _ = trim_at(coef[0], coef[2], coef[3], coef[4], q, n, w, sb, area, t,
                                      constant(model, NORMAL_FORCE) != 0.0, model,
-                                     int(model[POLAR]), mach)
+                                     int(model[POLAR]), mach, h)
     theta = np.arcsin(clip(np.cos(a) * np.sin(gam) + np.sin(a) * np.cos(gam) * np.cos(phi),
                            -1.0, 1.0))
     ps = v * (t * np.cos(a) - drag) / w

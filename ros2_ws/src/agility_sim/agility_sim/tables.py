@@ -18,6 +18,9 @@ at an offset, so that a whole aircraft model is one array for the kernels
 * 2-D: ``[nx, ny, k, x nodes, 1/x widths, y nodes, 1/y widths, (4, k, cells)]``, per
   cell (i, j) = i (ny-1) + j the value at (i, j), its steps along y and x, and the twist,
   so that the bilinear form is z00 + ty dzy + tx (dzx + ty dzxy).
+* layered 2-D (one quantity z(w, x, y), bilinear in (x, y) and linear in w between
+  layers): ``[nw, w nodes, 1/w widths, 2-D blob of the nw layers as its quantities]``; one
+  layer (nw = 1) is a 2-D table that ignores w.
 """
 
 from __future__ import annotations
@@ -92,6 +95,31 @@ def value2(b, o, k, cell, tx, ty):
             + ty * b[z00 + size])
 
 
+@inline
+def locate3(b, o, w, x, y):
+    """(layer, w fraction, cell, x fraction, y fraction, clamped) on the layered 2-D table
+    at ``b[o:]``; a single layer ignores ``w``."""
+    nw = int(b[o])
+    o2 = o + 2 * nw if nw > 1 else o + 1  # past [nw, w nodes, 1/w widths], or [1]
+    if nw > 1:
+        i, tw, cw = locate(b, o + 1, nw, w)
+    else:
+        i, tw, cw = 0, 0.0, False
+    cell, tx, ty, cxy = locate2(b, o2, x, y)
+    return i, tw, cell, tx, ty, cw or cxy
+
+
+@inline
+def value3(b, o, i, tw, cell, tx, ty):
+    """The layered 2-D table at ``b[o:]`` in layer cell ``i`` at fraction ``tw``."""
+    nw = int(b[o])
+    if nw == 1:
+        return value2(b, o + 1, 0, cell, tx, ty)
+    o2 = o + 2 * nw
+    z0 = value2(b, o2, i, cell, tx, ty)
+    return z0 + tw * (value2(b, o2, i + 1, cell, tx, ty) - z0)
+
+
 @kernel
 def _fields1(b, x, out, clamped):
     for n in range(x.size):
@@ -107,6 +135,14 @@ def _fields2(b, x, y, out, clamped):
         cell, tx, ty, c = locate2(b, 0, x[n], y[n])
         for k in range(out.shape[0]):
             out[k, n] = value2(b, 0, k, cell, tx, ty)
+        clamped[n] = c
+
+
+@kernel
+def _fields3(b, w, x, y, out, clamped):
+    for n in range(x.size):
+        i, tw, cell, tx, ty, c = locate3(b, 0, w[n], x[n], y[n])
+        out[n] = value3(b, 0, i, tw, cell, tx, ty)
         clamped[n] = c
 
 
@@ -170,3 +206,31 @@ class Table2D:
         clamped = np.empty(fx.size, dtype=bool)
         _fields2(self.blob, fx, fy, out, clamped)
         return _unpack(out, clamped, shape)
+
+
+class LayeredTable2D:
+    """z(w, x, y): 2-D tables z(x, y) on common axes for the layers of an axis w, bilinear
+    in (x, y) and linear in w between layers; ``z`` has shape (nw, nx, ny). With one layer
+    (``w`` None) it is the 2-D table z(x, y) and ignores w."""
+
+    def __init__(self, w, x, y, z) -> None:
+        self.x = np.asarray(x, dtype=float)
+        self.y = np.asarray(y, dtype=float)
+        self.z = np.asarray(z, dtype=float).reshape(-1, self.x.size, self.y.size)
+        self.w = None if w is None else np.asarray(w, dtype=float)
+        nw = self.z.shape[0]
+        if (self.w is None) != (nw == 1) or (self.w is not None and self.w.size != nw):
+            raise ValueError("one layer without a w axis, or one layer per w node")
+        if self.x.size < 2 or self.y.size < 2:
+            raise ValueError("a 2-D table needs at least two points on each axis")
+        head = [1.0] if self.w is None else np.concatenate([[nw], self.w, 1.0 / np.diff(self.w)])
+        #: the table packed for the kernels (see the module docstring)
+        self.blob = np.concatenate([head, _pack2(self.x, self.y, self.z)])
+
+    def fields(self, w, x, y) -> tuple[list[np.ndarray], np.ndarray]:
+        """([z], clamped) at (``w``, ``x``, ``y``), broadcast together."""
+        shape, (fw, fx, fy) = flat_broadcast(w, x, y)
+        out = np.empty(fx.size)
+        clamped = np.empty(fx.size, dtype=bool)
+        _fields3(self.blob, fw, fx, fy, out, clamped)
+        return _unpack(out[None, :], clamped, shape)

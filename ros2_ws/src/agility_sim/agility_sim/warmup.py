@@ -34,7 +34,7 @@ def warm() -> float:
     atmosphere.atmosphere(h)
     atmosphere.calibrated_airspeed(m, atmosphere.static_pressure_pa(h))
     t, _, _ = propulsion.thrust(ac, h, m, 1.0)
-    aerodynamics.trim_normal(ac, 1e4, m, 2.0, ac.weight_n, 0.0, ac.wing_area_m2, t)
+    aerodynamics.trim_normal(ac, h, 1e4, m, 2.0, ac.weight_n, 0.0, ac.wing_area_m2, t)
     aerodynamics.state_limits(ac, 5.0, t, ac.weight_n, 1e6)
     eom.derivatives(200.0, 0.0, 0.0, 1e5, 0.0, 1.0, 1e4, 1e4, 0.05, 1.0)
     ac.roll_rate_max_rad_s(1.0, m)
