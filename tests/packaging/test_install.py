@@ -1,7 +1,8 @@
 """The workspace works installed as ROS packages are, without ``--symlink-install``: the
 Python packages are built by colcon into a temporary prefix (copies, not links to the
 source tree) and run from there. Their data (the bundled aircraft, the thesis tables, the
-reduction's example maps, the study spec) must be found through the installed package."""
+reduction's example maps, the study spec) must be found through the installed package, and
+the message definitions through the installed agility_msgs (the ament index)."""
 
 from __future__ import annotations
 
@@ -33,6 +34,17 @@ maps = sorted((Path(red.__file__).parent / "examples").glob("*.yaml"))
 assert maps and all(load_channel_map(p) for p in maps), maps
 from agility_sim.maneuvers import build_maneuver, fly
 run = fly(build_maneuver("loaded_roll", {}), ac)
+# the message definitions come from the installed agility_msgs (ament index), and a bag
+# written and read back by the installed bag stack holds the run
+from ament_index_python.packages import get_package_share_directory
+from agility_metrics.bag import open_bag, read_run, write_run
+from agility_metrics.bag.typestore import msg_dir
+from agility_sim.events import event_dicts
+assert msg_dir() == Path(get_package_share_directory("agility_msgs")) / "msg", msg_dir()
+bag = write_run(prefix.parent / "bag", run.single(), event_dicts(run.events_of(0)),
+                "loaded_roll", {}, 0.01)
+back = read_run(open_bag(bag))[0]
+assert len(back.history["time_s"]) == len(run.single()["time_s"]) and back.end_step > 0
 print(json.dumps({"aircraft": ac.name, "completed": bool(run.completed)}))
 """
 

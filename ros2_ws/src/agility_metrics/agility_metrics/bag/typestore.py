@@ -1,12 +1,16 @@
 """The one typestore of the bag stack: ROS 2 Jazzy's standard types plus agility_msgs,
-registered from the .msg text (installed share directory, or the source tree), and the
-registration of the definitions a bag embeds (``ros2msg`` or ``ros2idl``)."""
+registered from the .msg text of the installed agility_msgs package (its share directory,
+found through the ament index), and the registration of the definitions a bag embeds
+(``ros2msg`` or ``ros2idl``)."""
 
 from __future__ import annotations
 
 import functools
+import os
 import pathlib
 
+from agility_sim.errors import AgilityError
+from ament_index_python.packages import PackageNotFoundError, get_package_share_directory
 from rosbags.interfaces import Nodetype
 from rosbags.typesys import Stores, get_types_from_idl, get_types_from_msg, get_typestore
 from rosbags.typesys.store import Typestore
@@ -18,17 +22,30 @@ SEP = "=" * 80 + "\n"
 _STAMP_TYPES = ("builtin_interfaces/msg/Time", "std_msgs/msg/Header")
 
 
-def msg_dir() -> pathlib.Path:
-    """Where the agility_msgs .msg files are: the ament share dir, else the source tree."""
-    try:
-        from ament_index_python.packages import get_package_share_directory
+class MessagesNotInstalledError(AgilityError):
+    """The agility_msgs package (its .msg files) is not installed where the ament index
+    looks (``AMENT_PREFIX_PATH``)."""
 
+
+def msg_dir() -> pathlib.Path:
+    """The installed agility_msgs package's ``share/agility_msgs/msg`` directory, found
+    through the ament index (MessagesNotInstalledError if it is not there)."""
+    try:
         d = pathlib.Path(get_package_share_directory("agility_msgs")) / "msg"
-        if d.is_dir():
-            return d
-    except Exception:  # noqa: BLE001 - no ROS environment: fall back to the sources
-        pass
-    return pathlib.Path(__file__).resolve().parents[3] / "agility_msgs" / "msg"
+    except (PackageNotFoundError, OSError):  # OSError: AMENT_PREFIX_PATH not set
+        prefix = os.environ.get("AMENT_PREFIX_PATH")
+        where = f"not found in AMENT_PREFIX_PATH={prefix}" if prefix else \
+            "AMENT_PREFIX_PATH is not set"
+        raise MessagesNotInstalledError(
+            f"the agility_msgs package is not installed ({where}); build the workspace "
+            "('make setup') and run through it ('./agility', 'tools/env.sh')"
+        ) from None
+    missing = [n for n in AGILITY_MSGS if not (d / f"{n}.msg").is_file()]
+    if missing:
+        raise MessagesNotInstalledError(f"{d}: no {', '.join(n + '.msg' for n in missing)} "
+                                        "(an incomplete agility_msgs install); run 'make "
+                                        "setup'")
+    return d
 
 
 @functools.lru_cache(maxsize=1)
