@@ -6,7 +6,11 @@ Everything is measured in the same run, on this machine, and reported as ratios:
    processes (the ceiling of any loop that waits for a reply each step); goal >= 0.7.
    Reported for the pilot loop alone (flight_dynamics + maneuver_script) and for the full
    graph (plus six metric nodes and the recorder), with the core's own cost per step
-   (headless) to show what is compute and what is transport;
+   (headless) to show what is compute and what is transport; also the ping-pong on the
+   graph nodes' executor (agility_graph.executor) and the pilot loop on rclpy's
+   SingleThreadedExecutor, so that the executor's share is visible. The rounds are
+   interleaved and each rate is the best of them (--repeats); what a round trip and a
+   step consist of is printed with them;
 2. real-time mode at 100 Hz: the step-period jitter (|period - 10 ms|), p50/p99/max;
    goal p99 < 2 ms. The launcher runs the pilot loop at SCHED_FIFO where the process may
    (CAP_SYS_NICE, e.g. root), else at niceness -10, else normally; the flight-dynamics
@@ -17,7 +21,7 @@ Everything is measured in the same run, on this machine, and reported as ratios:
    bag writer alone.
 
 Options: --steps-maneuver NAME (default combat_cycle), --realtime-s SECONDS (default 10),
---recorder-messages N (default 20000), --json.
+--recorder-messages N (default 20000), --repeats N (default 2), --json.
 """
 
 from __future__ import annotations
@@ -38,9 +42,17 @@ PINGPONG = textwrap.dedent("""
     from rclpy.node import Node
     from rclpy.qos import QoSProfile, ReliabilityPolicy
     from std_msgs.msg import UInt64
-    role, n = sys.argv[1], int(sys.argv[2])
+    role, n, how = sys.argv[1], int(sys.argv[2]), sys.argv[3]
     rclpy.init()
-    node = Node("bench_" + role)
+    if how == "graph":  # the graph nodes' executor, without the parameter services
+        from agility_graph.executor import WaitSetExecutor
+        node = Node("bench_" + role, start_parameter_services=False)
+        executor = WaitSetExecutor()
+        executor.add_node(node)
+        spin = executor.spin_once
+    else:  # plain rclpy: rclpy.spin_once (the global SingleThreadedExecutor)
+        node = Node("bench_" + role)
+        spin = lambda timeout_sec: rclpy.spin_once(node, timeout_sec=timeout_sec)
     q = QoSProfile(depth=100, reliability=ReliabilityPolicy.RELIABLE)
     out_t, in_t = ("ping", "pong") if role == "a" else ("pong", "ping")
     pub = node.create_publisher(UInt64, out_t, q)
@@ -57,17 +69,17 @@ PINGPONG = textwrap.dedent("""
     sub = node.create_subscription(UInt64, in_t, cb, q)
     if role == "a":
         while pub.get_subscription_count() < 1 or sub.get_publisher_count() < 1:
-            rclpy.spin_once(node, timeout_sec=0.05)
+            spin(timeout_sec=0.05)
         for _ in range(20):
-            rclpy.spin_once(node, timeout_sec=0.05)
+            spin(timeout_sec=0.05)
         pub.publish(UInt64(data=0))
         while st["k"] <= n:
-            rclpy.spin_once(node, timeout_sec=1.0)
+            spin(timeout_sec=1.0)
         print((n - 200) / (time.perf_counter() - st["t0"]))
     else:
         try:
             while rclpy.ok():
-                rclpy.spin_once(node, timeout_sec=0.5)
+                spin(timeout_sec=0.5)
         except KeyboardInterrupt:
             pass
 """)
@@ -116,13 +128,16 @@ def _env() -> dict:
     return env
 
 
-def pingpong(n: int = 5000) -> float:
-    """Round trips/s of a bare rclpy ping-pong between two processes."""
+def pingpong(n: int = 5000, how: str = "rclpy") -> float:
+    """Round trips/s of a bare ping-pong between two processes: one UInt64 each way per
+    round trip, each taken by one executor round and published back from its callback.
+    ``how``: "rclpy" (rclpy.spin_once, a default node: the goal's anchor) or "graph" (the
+    graph nodes' executor and node options)."""
     env = _env()
-    b = subprocess.Popen([sys.executable, "-c", PINGPONG, "b", "0"], env=env,
+    b = subprocess.Popen([sys.executable, "-c", PINGPONG, "b", "0", how], env=env,
                          stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     try:
-        out = subprocess.run([sys.executable, "-c", PINGPONG, "a", str(n)], env=env,
+        out = subprocess.run([sys.executable, "-c", PINGPONG, "a", str(n), how], env=env,
                              capture_output=True, text=True, timeout=300)
         return float(out.stdout.strip().splitlines()[-1])
     finally:
@@ -231,26 +246,60 @@ def recorder_rate(n: int, tmp: Path) -> dict:
             "writer_only_msgs_per_s": writer_rate}
 
 
+STEP_TEXT = (
+    "per unit of rate: a ping-pong round trip is 2 UInt64 messages (there and back), each "
+    "taken in one executor round of its process and published back from the callback; a "
+    "lockstep step is flight_dynamics taking the PilotCommand of step k, stepping the core "
+    "and publishing AircraftState k+1, then /clock and PoseStamped (every step; nav_msgs/Path "
+    "at 1 Hz), and maneuver_script taking that state, running the pilot and publishing the "
+    "PilotCommand of step k+1 (ManeuverEvent at phase changes): 2 messages on the critical "
+    "path (the same round trip as the ping-pong) plus 2 more, in 2 processes. The full graph "
+    "adds 6 metric nodes and the recorder, which take the state (and the recorder every "
+    "topic) off the critical path, on the same cores.")
+
+
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--steps-maneuver", default="combat_cycle")
     ap.add_argument("--realtime-s", type=float, default=10.0)
     ap.add_argument("--recorder-messages", type=int, default=20000)
+    ap.add_argument("--repeats", type=int, default=2,
+                    help="fast-time rounds (ping-pongs and lockstep runs, interleaved); "
+                         "each rate is the best of them")
     ap.add_argument("--json", action="store_true")
     args = ap.parse_args(argv)
     os.environ.update(_env())  # one isolated domain for everything started here
     tmp = Path(tempfile.mkdtemp(prefix="agility-bench-graph-"))
-    r: dict = {"machine_cpus": os.cpu_count(), "load_average": os.getloadavg()[0]}
-    r["pingpong_round_trips_per_s"] = pingpong()
+    r: dict = {"machine_cpus": os.cpu_count(), "load_average": os.getloadavg()[0],
+               "step": STEP_TEXT}
     step_s, steps = core_step_s(args.steps_maneuver)
     r["core_step_us"] = step_s * 1e6
     r["maneuver"], r["steps"] = args.steps_maneuver, steps
-    r["loop_steps_per_s"] = graph_rate(args.steps_maneuver, False, tmp)
-    r["graph_steps_per_s"] = graph_rate(args.steps_maneuver, True, tmp)
-    pp = r["pingpong_round_trips_per_s"]
+    rounds = []
+    for k in range(args.repeats):  # interleaved, so that each rate sees the same load
+        one = {"load_average": os.getloadavg()[0],
+               "pingpong_round_trips_per_s": pingpong(),
+               "pingpong_graph_executor_round_trips_per_s": pingpong(how="graph"),
+               "loop_steps_per_s": graph_rate(args.steps_maneuver, False, tmp / f"r{k}"),
+               "graph_steps_per_s": graph_rate(args.steps_maneuver, True, tmp / f"r{k}")}
+        os.environ["AGILITY_EXECUTOR"] = "rclpy"
+        try:
+            one["loop_rclpy_executor_steps_per_s"] = graph_rate(args.steps_maneuver, False,
+                                                                tmp / f"r{k}-rclpy")
+        finally:
+            del os.environ["AGILITY_EXECUTOR"]
+        rounds.append(one)
+    r["rounds"] = rounds
+    for key in rounds[0]:
+        if key != "load_average":
+            r[key] = max(x[key] for x in rounds)
+    pp, ppg = r["pingpong_round_trips_per_s"], r["pingpong_graph_executor_round_trips_per_s"]
     ceiling_with_core = 1.0 / (1.0 / pp + step_s)
     r["ratio_loop_vs_pingpong"] = r["loop_steps_per_s"] / pp
     r["ratio_graph_vs_pingpong"] = r["graph_steps_per_s"] / pp
+    r["ratio_loop_rclpy_executor_vs_pingpong"] = r["loop_rclpy_executor_steps_per_s"] / pp
+    r["ratio_loop_vs_pingpong_graph_executor"] = r["loop_steps_per_s"] / ppg
+    r["ratio_graph_vs_pingpong_graph_executor"] = r["graph_steps_per_s"] / ppg
     r["ceiling_with_core_steps_per_s"] = ceiling_with_core
     r["ratio_loop_vs_ceiling_with_core"] = r["loop_steps_per_s"] / ceiling_with_core
     r["realtime_loop"] = realtime_jitter(args.realtime_s, False, tmp)
@@ -261,16 +310,27 @@ def main(argv: list[str] | None = None) -> int:
     if args.json:
         print(json.dumps(r, indent=2))
         return 0
-    print(f"machine: {r['machine_cpus']} CPUs, load average {r['load_average']:.2f}")
-    print(f"bare rclpy ping-pong (2 processes): {pp:,.0f} round trips/s "
-          f"({1e6 / pp:.0f} us)")
+    loads = ", ".join(f"{x['load_average']:.2f}" for x in rounds)
+    print(f"machine: {r['machine_cpus']} CPUs, load average {r['load_average']:.2f} "
+          f"(rounds: {loads}); best of {args.repeats} interleaved rounds")
+    print(textwrap.fill(STEP_TEXT, 96))
+    print(f"bare rclpy ping-pong (2 processes, rclpy.spin_once): {pp:,.0f} round trips/s "
+          f"({1e6 / pp:.0f} us): the anchor")
+    print(f"the same ping-pong with the graph nodes' executor: {ppg:,.0f} round trips/s "
+          f"({1e6 / ppg:.0f} us)")
     print(f"core alone ({args.steps_maneuver}, headless): {r['core_step_us']:.0f} us/step")
     print(f"lockstep pilot loop (flight_dynamics + maneuver_script): "
           f"{r['loop_steps_per_s']:,.0f} steps/s = {r['ratio_loop_vs_pingpong']:.2f} of the "
-          f"ping-pong (goal 0.7); {r['ratio_loop_vs_ceiling_with_core']:.2f} of ping-pong + "
-          f"core ({ceiling_with_core:,.0f} steps/s)")
+          f"ping-pong (goal 0.7); {r['ratio_loop_vs_pingpong_graph_executor']:.2f} of the "
+          f"ping-pong on the same executor; {r['ratio_loop_vs_ceiling_with_core']:.2f} of "
+          f"ping-pong + core ({ceiling_with_core:,.0f} steps/s)")
+    print(f"  the same loop on rclpy's SingleThreadedExecutor (AGILITY_EXECUTOR=rclpy): "
+          f"{r['loop_rclpy_executor_steps_per_s']:,.0f} steps/s = "
+          f"{r['ratio_loop_rclpy_executor_vs_pingpong']:.2f} of the ping-pong")
     print(f"lockstep full graph (+6 metric nodes, recorder): {r['graph_steps_per_s']:,.0f} "
-          f"steps/s = {r['ratio_graph_vs_pingpong']:.2f} of the ping-pong")
+          f"steps/s = {r['ratio_graph_vs_pingpong']:.2f} of the ping-pong; "
+          f"{r['ratio_graph_vs_pingpong_graph_executor']:.2f} of the ping-pong on the same "
+          "executor")
     for key, label in (("realtime_loop", "pilot loop"), ("realtime_graph", "full graph")):
         j = r[key]
         print(f"real time 100 Hz, {label}: jitter p50 {j['jitter_p50_us']} us, p99 "

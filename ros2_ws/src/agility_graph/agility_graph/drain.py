@@ -1,9 +1,10 @@
 """Take every message already waiting on a subscription, in one callback.
 
-rclpy's executor hands over one message per wait-set round, and a round costs some hundred
-microseconds of Python. A consumer that is not on the lockstep's critical path (recorder,
-metric nodes) calls :func:`take_pending` in its callback, so a backlog is worked off at the
-cost of a take per message instead of a round per message.
+An executor hands over one message per subscription and wait-set round
+(:mod:`agility_graph.executor`), and a round costs tens of microseconds of Python. A
+consumer that is not on the lockstep's critical path (recorder, metric nodes) calls
+:func:`take_pending` in its callback, so a backlog is worked off at the cost of a take per
+message instead of a round per message.
 """
 
 from __future__ import annotations

@@ -21,12 +21,12 @@ from collections.abc import Callable
 
 import rclpy
 from rclpy.clock import Clock, ClockType
-from rclpy.executors import SingleThreadedExecutor
+from rclpy.executors import Executor, SingleThreadedExecutor
 from rclpy.node import Node
-from rclpy.parameter import Parameter
 from rclpy.signals import SignalHandlerOptions
 from std_msgs.msg import String, UInt32
 
+from agility_graph.executor import WaitSetExecutor
 from agility_graph.qos import GO, READY, Topic, message_class
 
 READY_POLL_S = 0.01
@@ -174,7 +174,7 @@ class GraphNode(Node):
         """Called when the launcher releases maneuver ``maneuver_index``."""
 
     # -- main loop -----------------------------------------------------------------------
-    def spin_step(self, executor: SingleThreadedExecutor) -> None:
+    def spin_step(self, executor: Executor) -> None:
         """One turn of the main loop (nodes with their own schedule override it).
 
         With ``batch_period_s`` > 0 (consumers off the critical path: recorder, metric
@@ -186,12 +186,6 @@ class GraphNode(Node):
             for _ in range(8):
                 executor.spin_once(timeout_sec=0.0)
             time.sleep(self.batch_period_s)
-
-    def enable_sim_time(self) -> None:
-        """Put the node's clock on sim time (/clock). Call it after creating the data
-        subscriptions: the executor serves subscriptions in creation order, so the data
-        then goes before the clock when both are waiting."""
-        self.set_parameters([Parameter("use_sim_time", Parameter.Type.BOOL, True)])
 
     def on_crash(self) -> None:
         """Called when the node fails with an exception (the recorder closes its bag)."""
@@ -211,15 +205,24 @@ class GraphNode(Node):
             except Exception:  # noqa: BLE001 - best effort at shutdown
                 pass
 
-    def on_shutdown(self, executor: SingleThreadedExecutor) -> None:
+    def on_shutdown(self, executor: Executor) -> None:
         """Called after a stop request, before the node is destroyed (default: flush)."""
         self.flush()
 
 
 
 
+def make_executor() -> Executor:
+    """The nodes' executor: :class:`agility_graph.executor.WaitSetExecutor`, or rclpy's
+    SingleThreadedExecutor with ``AGILITY_EXECUTOR=rclpy`` (to compare the two)."""
+    if os.environ.get("AGILITY_EXECUTOR", "") == "rclpy":
+        return SingleThreadedExecutor()
+    return WaitSetExecutor()
+
+
 def run_node(factory: Callable[[], GraphNode], args: list[str] | None = None) -> int:
-    """rclpy.init, spin in try, and in finally destroy_node and try_shutdown.
+    """rclpy.init, spin in try (the graph's executor: make_executor), and in finally
+    destroy_node and try_shutdown.
 
     SIGINT and SIGTERM request an orderly stop: the loop ends, the node flushes (the recorder
     drains and closes its bag), then it is destroyed.
@@ -241,7 +244,7 @@ def run_node(factory: Callable[[], GraphNode], args: list[str] | None = None) ->
 
     signal.signal(signal.SIGINT, request_stop)
     signal.signal(signal.SIGTERM, request_stop)
-    executor = SingleThreadedExecutor()
+    executor = make_executor()
     try:
         node = factory()
         node.stop_requested = node.stop_requested or bool(early)

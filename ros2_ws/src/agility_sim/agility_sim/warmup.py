@@ -41,6 +41,19 @@ def warm() -> float:
     return time.perf_counter() - t0
 
 
+def warm_pilot(maneuver, dt_s: float) -> None:
+    """Load the compiled pilot of one aircraft (ManeuverRunner.start and update) into this
+    process, on made-up outputs (a process that flies maneuvers calls it before its first
+    one, so that the first step does not pay for the loading)."""
+    from agility_sim.maneuvers.runner import ManeuverRunner
+    from agility_sim.sim import Outputs
+
+    out = Outputs(*(np.float64(1.0) for _ in Outputs._fields[:-1]), flags=np.uint32(0))
+    runner = ManeuverRunner(maneuver, dt_s)
+    runner.start(out)
+    runner.update(out)
+
+
 def main() -> int:
     from agility_sim.jit import CACHE_DIR
 

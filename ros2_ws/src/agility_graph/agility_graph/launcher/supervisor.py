@@ -256,13 +256,15 @@ class Graph:
         from rclpy.qos import QoSProfile, ReliabilityPolicy
         from rosgraph_msgs.msg import Clock
 
-        # progress watchdog: the latest /clock only (best effort, depth 1: cheap)
-        self.node.create_subscription(
-            Clock, CLOCK.name, self._on_clock,
+        # progress watchdog: the latest /clock only (best effort, depth 1), taken when the
+        # watchdog looks (_stalled), not waited on: /clock comes every step
+        self.clock_sub = self.node.create_subscription(
+            Clock, CLOCK.name, lambda _msg: None,
             QoSProfile(depth=1, reliability=ReliabilityPolicy.BEST_EFFORT))
-        from rclpy.executors import SingleThreadedExecutor
+        from agility_graph.executor import WaitSetExecutor
 
-        self.executor = SingleThreadedExecutor(context=self.context)
+        self.executor = WaitSetExecutor(context=self.context)
+        self.executor.polled.add(self.clock_sub)
         self.executor.add_node(self.node)
         self.node.create_timer(FOREIGN_CHECK_S, self._check_foreign)
 
@@ -276,10 +278,11 @@ class Graph:
         finally:
             rclpy.try_shutdown(context=self.context)
 
-    def _on_clock(self, msg) -> None:
-        self.progress = time.monotonic()
-
     def _stalled(self, i: int) -> bool:
+        from agility_graph.drain import take_pending
+
+        if take_pending(self.clock_sub, limit=1):
+            self.progress = time.monotonic()
         if time.monotonic() - self.progress < self.stall_timeout_s:
             return False
         self.result.crashes.append(f"maneuver {i} stalled: no progress for "

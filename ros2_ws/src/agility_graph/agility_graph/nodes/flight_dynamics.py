@@ -20,7 +20,7 @@ import math
 import time
 
 import numpy as np
-from agility_msgs.msg import ManeuverEvent, PilotCommand
+from agility_msgs.msg import AircraftState, ManeuverEvent, PilotCommand
 from agility_sim.aircraft import load_aircraft
 from agility_sim.card import CardEntry, decode_entry, encode_entry, run_info
 from agility_sim.events import is_closing
@@ -45,10 +45,11 @@ SLEEP_WINDOW_S = 0.002  #: realtime: the last part of a period is slept, not spu
 DEFAULT_CARD = [encode_entry(CardEntry("combat_cycle"))]
 
 
-def pose_of(out, stamp_ns: int) -> PoseStamped:
+def pose_of(out, stamp_ns: int, msg: PoseStamped | None = None) -> PoseStamped:
     """The aircraft pose in the ENU "map" frame (x east, y north, z up), attitude from
-    heading, pitch and bank (bank about the velocity vector used as body roll)."""
-    p = PoseStamped()
+    heading, pitch and bank (bank about the velocity vector used as body roll); written
+    into ``msg`` if given."""
+    p = msg if msg is not None else PoseStamped()
     p.header.stamp = ns_to_time(stamp_ns)
     p.header.frame_id = "map"
     p.pose.position.x = float(out.east_m)
@@ -94,6 +95,10 @@ class FlightDynamics(GraphNode):
         self.info_pub = self.pub(RUN_INFO)
         self.sub(COMMAND, self.on_command)
         self.sub(EVENT, self.on_event)
+        self.state_out, self.clock_out, self.pose_out = AircraftState(), Clock(), PoseStamped()
+        # load the kernels before ready, not at the first maneuver's start
+        sim, state = setup(self.maneuvers[0], self.aircraft, self.dt_s)
+        sim.outputs(sim.step(state, commands_from_msg(PilotCommand())[0]))
         info = run_info(self.aircraft, self.card, self.dt_s, self.mode, version)
         self.info_pub.publish(String(data=json.dumps(info, sort_keys=True)))
 
@@ -196,22 +201,23 @@ class FlightDynamics(GraphNode):
         self.publish_state()
 
     def publish_state(self) -> None:
+        """Publish the state (the lockstep's critical path), then /clock, pose and path.
+        The messages of every step are written into the same objects (publish copies)."""
         out = self.sim.outputs(self.state)
         t_s = float(out.time_s)
         stamp = self.offset_ns + seconds_to_ns(t_s)
         self.end_stamp_ns = stamp
-        self.state_pub.publish(state_msg(out, self.index, self.step, stamp))  # critical path
+        self.state_pub.publish(state_msg(out, self.index, self.step, stamp, self.state_out))
         self.published += 1
         if t_s >= self.next_clock_s - 1e-9:
-            self.clock_pub.publish(Clock(clock=ns_to_time(stamp)))
+            self.clock_out.clock = ns_to_time(stamp)
+            self.clock_pub.publish(self.clock_out)
             self.next_clock_s = t_s + self.clock_period_s
-        pose = None
         if t_s >= self.next_pose_s - 1e-9:
-            pose = pose_of(out, stamp)
-            self.pose_pub.publish(pose)
+            self.pose_pub.publish(pose_of(out, stamp, self.pose_out))
             self.next_pose_s = t_s + self.pose_period_s
         if t_s >= self.next_path_pose_s - 1e-9:
-            self.path.poses.append(pose or pose_of(out, stamp))
+            self.path.poses.append(pose_of(out, stamp))
             self.next_path_pose_s += self.path_pose_period_s
         self.path.header.stamp = ns_to_time(stamp)
         if t_s >= self.next_path_pub_s - 1e-9:

@@ -15,6 +15,7 @@ from agility_msgs.msg import AircraftState
 from agility_sim.card import decode_entry
 from agility_sim.events import EventKind, is_closing
 from agility_sim.maneuvers.runner import Event, ManeuverRunner
+from agility_sim.warmup import warm_pilot
 
 from agility_graph.convert import (
     command_msg,
@@ -43,7 +44,7 @@ class ManeuverScript(GraphNode):
         self.runner: ManeuverRunner | None = None
         self.done = True
         self.last_step = -1
-        self.enable_sim_time()
+        warm_pilot(self.maneuvers[0], self.dt_s)  # before ready: no first-step load time
 
     def publish_events(self, events: list[Event], offset_ns: int) -> None:
         for e in events:

@@ -79,7 +79,6 @@ class MetricNode(GraphNode):
         self.skipped: set[int] = set()
         self.done: set[int] = set()
         self.next_herbst_s = 0.0
-        self.enable_sim_time()
 
     def waiting_for(self) -> str:
         return "" if self.info is not None else "the run description on /agility/run_info"

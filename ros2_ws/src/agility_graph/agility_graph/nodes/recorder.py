@@ -65,7 +65,6 @@ class Recorder(GraphNode):
             name, _, typ = entry.partition("=")
             self.add(Topic(name, typ, ROSOUT.qos if name == ROSOUT.name else topic_qos(name)))
         self.create_timer(0.25, self.writer.close_stale_chunk, clock=self.steady)
-        self.enable_sim_time()
         self.get_logger().info(f"recording {len(topics)} topics to {bag}")
 
     def add(self, topic: Topic) -> None:
