@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import math
 
+import numpy as np
 import pytest
 from agility_metrics.study import compare
 from agility_metrics.study.causes import CAUSES, KINDS, cause_of
@@ -73,6 +74,30 @@ def test_every_cause_names_thesis_slope_cells():
     assert cause_of(4, "time", "ws_w_fixed").kind == "model"
     assert cause_of(6, "pitch_agility_1s", "t3_power_time").kind == "thesis"
     assert cause_of(3, "herbst_axial", "tw_w_fixed") is None
+
+
+def test_table_23_baseline_is_off_its_own_variation_runs():
+    """The evidence of the Table 3 loop-end causes, in the transcription: every distance
+    row of Table 23 has its minimum at the baseline, and in every mode a quadratic through
+    the four variation runs' M_final passes 0.0035 or more above the printed baseline."""
+    from agility_metrics.study.thesis_tables import thesis_table
+
+    t = thesis_table(23)
+    implied = []
+    for mode in ("tw_w_fixed", "tw_thrust_fixed", "ws_w_fixed", "ws_s_fixed"):
+        _, dist = t.row("distance", mode)
+        assert min(dist.values) == dist.values[2], mode
+        _, m = t.row("mach", mode)
+        x = np.array([-10.0, -5.0, 5.0, 10.0])
+        y = np.array([m.values[i] for i in (0, 1, 3, 4)])
+        at0 = float(np.polyval(np.polyfit(x, y, 2), 0.0))
+        assert at0 - m.values[2] >= 0.0035, mode
+        implied.append(at0)
+    assert min(implied) == pytest.approx(0.4276, abs=1e-4)
+    assert max(implied) == pytest.approx(0.4291, abs=1e-4)
+    for key, col in (("distance", "ws_w_fixed"), ("distance", "ws_s_fixed"),
+                     ("mach", "ws_s_fixed")):
+        assert cause_of(3, key, col).kind == "thesis"
 
 
 def test_ta_maximum_moves_to_the_thesis_mach_with_its_10g_capture_time():

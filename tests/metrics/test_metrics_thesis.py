@@ -312,3 +312,31 @@ def test_pitch_rate_proxies_table_29(f99a):
                                                                   man.params))
     assert m["pitch_agility_proxy_s"].value == pytest.approx(1.017, rel=0.12)
     assert m["pitch_agility_proxy_5s_s"].value == pytest.approx(1.136, rel=0.05)
+
+
+def test_max_g_bleed_rate_thrust_sensitivity_is_that_of_a_polar_on_c_l():
+    """Tables 20-22's max-g bleed rates gain more per % of thrust (W fixed) than the
+    F-99A's (polar on C_N: the induced drag of T sin alpha takes some back); with the
+    polar on C_L and the same tables the gain is the thesis's within 7 % at each Mach, on
+    C_N 13-21 % short (study.differences, 'Thrust at maximum g')."""
+    import yaml
+    from agility_metrics.point import point_performance
+    from agility_sim.aircraft import parse_aircraft
+
+    ac = load_aircraft("f99a")
+    d = yaml.safe_load(ac.text)
+    d["aerodynamics"]["induced_drag_basis"] = "lift"
+    on_cl = parse_aircraft(d, "lift", yaml.safe_dump(d))
+    # the thesis's slopes (Tables 3-5, T/W with W fixed) times its baseline bleed rates:
+    # kt/s per % of thrust
+    thesis = {0.8: 1.412 * 19.87 / 100, 0.4: 23.015 * 1.186 / 100,
+              0.2728: 1.788 * 14.09 / 100}
+    scales = np.array([0.95, 1.05])
+    for mach, want in thesis.items():
+        got = {}
+        for name, a in (("c_n", ac), ("c_l", on_cl)):
+            rate = point_performance(a, np.full(2, H), np.full(2, mach),
+                                     thrust_scale=scales).cas_rate_max_g_mps2 / KT_MPS
+            got[name] = abs(rate[1] - rate[0]) / 10.0
+        assert 0.78 <= got["c_n"] / want <= 0.88, (mach, got)
+        assert 0.92 <= got["c_l"] / want <= 1.02, (mach, got)

@@ -8,7 +8,10 @@ KNOWN_DIFFERENCES = (
      "time, altitude and energy at its mid point, the top, as the thesis's column names say "
      "(its h_mid and E_mid give M 0.377 at the top, not the tabulated M_final 0.4240). The "
      "down-range distance at the loop's end is the most sensitive output: it is what is "
-     "left of two nearly cancelling halves of the loop."),
+     "left of two nearly cancelling halves of the loop. Table 23's baseline column is not "
+     "the continuation of its own variation runs: every distance row has its minimum at "
+     "the baseline, and in every mode a quadratic through the four variation runs puts "
+     "M_final at .4276-.4291 there, not the printed .4240 (study.causes)."),
     ("Trajectory 2 geometry (Tables 24, 27)",
      "Fig. 31 is missing; one roll reversal with 76-deg legs fits Table 24's distance and "
      "time (study.settings). Mach, altitude and energy are not fitted and agree within "
@@ -27,6 +30,19 @@ KNOWN_DIFFERENCES = (
      "but moves Table 25's flight-path angle 11.5 % off. We fly the stated rate and target "
      "(-2 g/s of the normal load factor, to 0 g): the difference is in how the thesis "
      "flew the unload, which we do not tune."),
+    ("Thrust at maximum g (Tables 3-5, T/W with the weight fixed)",
+     "Where the F-99A pulls maximum g, our responses to thrust are 0.56-0.87 of the "
+     "thesis's (max-g bleed rates and Herbst turn and pitch agility 0.79-0.87, V/V_c "
+     "0.56-0.68, the loop's M_final 0.62); at 1 g they agree (1-g acceleration 0.95-1.0). "
+     "The thesis's max-g bleed rates gain 0.281 / 0.273 / 0.252 kt/s per % of thrust at "
+     "M 0.8 / 0.4 / 0.2728, ours 0.243 / 0.215 / 0.216: with the polar on the normal-force "
+     "coefficient, the induced drag of T sin alpha takes back part of each added pound of "
+     "thrust at alpha 20-30 deg. With the polar on the lift coefficient (T sin alpha free) "
+     "and the same tables the model gains 0.278 / 0.257 / 0.235, the thesis's to 1-7 %, so "
+     "the thesis's point code evidently had its polar on C_L, while its trajectories lose "
+     "the energy of a polar on C_N (docs/f99a.md). The F-99A's K and thrust are fitted to "
+     "Tables 20-22 under one basis for both; a point model on C_L would need them fitted "
+     "again, which is not done."),
     ("Herbst axial agility (Tables 7, 9)",
      "Turn and pitch agility reproduce to 0.5 % (they follow psi'' = -psi' V'/V); axial "
      "agility depends on the rate of change of thrust minus drag along the path (thrust "
