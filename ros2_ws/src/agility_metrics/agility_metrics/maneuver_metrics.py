@@ -39,12 +39,14 @@ from collections.abc import Mapping
 from dataclasses import dataclass, fields, replace
 
 import numpy as np
+from agility_sim.maneuvers.library import MANEUVERS
 from agility_sim.units import DEG_RAD as DEG
 from agility_sim.units import FT_M, KT_MPS
 
 from agility_metrics.metrics import dorn, eidetics, herbst, kalviste, mcatee
 from agility_metrics.metrics import events as ev
 from agility_metrics.metrics.result import MetricResult, invalid, result
+from agility_metrics.point import corner, level_forces
 
 NAN = math.nan
 
@@ -123,10 +125,6 @@ def metric_context(aircraft, maneuver_name: str, history: Mapping[str, np.ndarra
     that set a tolerance (heading change, capture tolerance, pitch change, ...) go into the
     context. ``overrides`` set context fields directly.
     """
-    from agility_sim.maneuvers.library import MANEUVERS
-
-    from agility_metrics.point import corner, level_forces
-
     p = {k: v[0] for k, v in MANEUVERS[maneuver_name].params.items()} \
         if maneuver_name in MANEUVERS else {}
     p.update(params or {})

@@ -40,6 +40,7 @@ import numpy as np
 from agility_sim import propulsion
 from agility_sim.aircraft import Aircraft
 from agility_sim.atmosphere import atmosphere
+from agility_sim.errors import UnknownNameError
 from agility_sim.units import DEG_RAD as DEG
 from agility_sim.units import G0_MPS2
 
@@ -130,8 +131,6 @@ def roll_capture_time_s(ac: Aircraft, load_factor, mach, model: str = "capture_t
         p, _ = ac.roll_rate_max_rad_s(load_factor, mach)
         t = roll_angle_rad / p
     else:
-        from agility_sim.errors import UnknownNameError
-
         raise UnknownNameError("roll model", model, list(ROLL_MODELS))
     return np.asarray(t, dtype=float) / roll_rate_scale
 
@@ -201,8 +200,6 @@ def aa_transition_time_s(ac: Aircraft, transition: str = "point", scale=1.0) -> 
     elif transition == "eq3":
         base = float(ac.spool_time_s)
     else:
-        from agility_sim.errors import UnknownNameError
-
         raise UnknownNameError("axial-agility transition", transition, list(AA_TRANSITIONS))
     return eidetics.transition_time(base * np.asarray(scale, dtype=float), ac.speedbrake_time_s)
 

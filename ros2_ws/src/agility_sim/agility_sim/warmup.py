@@ -12,15 +12,17 @@ import time
 
 import numpy as np
 
+from agility_sim import aerodynamics, atmosphere, eom, propulsion
+from agility_sim.aircraft import load_aircraft
+from agility_sim.jit import CACHE_DIR
+from agility_sim.maneuvers import build_maneuver, fly
+from agility_sim.maneuvers.runner import ManeuverRunner
+from agility_sim.sim import PARALLEL_MIN_AIRCRAFT, Outputs, Simulation
+from agility_sim.state import make_commands
+
 
 def warm() -> float:
     """Call every kernel once, for one aircraft and a batch; return the wall time [s]."""
-    from agility_sim import aerodynamics, atmosphere, eom, propulsion
-    from agility_sim.aircraft import load_aircraft
-    from agility_sim.maneuvers import build_maneuver, fly
-    from agility_sim.sim import PARALLEL_MIN_AIRCRAFT, Simulation
-    from agility_sim.state import make_commands
-
     t0 = time.perf_counter()
     ac = load_aircraft("f99a")
     man = build_maneuver("combat_cycle", {"max_time_s": 0.1})
@@ -45,9 +47,6 @@ def warm_pilot(maneuver, dt_s: float) -> None:
     """Load the compiled pilot of one aircraft (ManeuverRunner.start and update) into this
     process, on made-up outputs (a process that flies maneuvers calls it before its first
     one, so that the first step does not pay for the loading)."""
-    from agility_sim.maneuvers.runner import ManeuverRunner
-    from agility_sim.sim import Outputs
-
     out = Outputs(*(np.float64(1.0) for _ in Outputs._fields[:-1]), flags=np.uint32(0))
     runner = ManeuverRunner(maneuver, dt_s)
     runner.start(out)
@@ -55,8 +54,6 @@ def warm_pilot(maneuver, dt_s: float) -> None:
 
 
 def main() -> int:
-    from agility_sim.jit import CACHE_DIR
-
     print(f"agility: kernels ready in {warm():.1f} s ({CACHE_DIR})")
     return 0
 

@@ -5,6 +5,9 @@ from __future__ import annotations
 import sys
 
 from agility_sim.aircraft import BUNDLED_DIR, load_aircraft
+from agility_sim.errors import InputRangeError
+
+from agility_graph.cli.common import print_json
 
 
 def register(sub) -> None:
@@ -87,9 +90,6 @@ def run_validate(args) -> int:
     import yaml
     from agility_metrics.jsbsim_import.fdm import ImportFailure, Model
     from agility_metrics.jsbsim_import.validate import markdown, validate
-    from agility_sim.errors import InputRangeError
-
-    from agility_graph.cli.common import print_json
 
     ac = load_aircraft(args.aircraft)
     prov = (yaml.safe_load(ac.text) or {}).get("jsbsim") if ac.text else None

@@ -13,6 +13,7 @@ from pathlib import Path
 from agility_metrics.jsonio import dumps
 from agility_sim.aircraft import BUNDLED_DIR, Aircraft, load_aircraft
 from agility_sim.errors import AgilityError, InputRangeError
+from agility_sim.input_files import refuse_overwrite
 from agility_sim.units import FT_M
 
 ALT_FT_RANGE = (0.0, 60000.0)
@@ -125,8 +126,6 @@ def flush_stdout() -> int:
 def check_output_path(path: str, option: str, inputs=()) -> None:
     """Fail (one line) unless ``path`` can be created as an output: not one of ``inputs``,
     under a directory (the nearest existing ancestor) that this process can write in."""
-    from agility_sim.input_files import refuse_overwrite
-
     refuse_overwrite(path, inputs, option)
     p = Path(os.path.abspath(path))
     anc = p.parent

@@ -5,6 +5,8 @@ from __future__ import annotations
 import math
 import sys
 
+from agility_sim.errors import InputRangeError
+
 from agility_graph.cli.common import get_aircraft
 
 
@@ -29,7 +31,6 @@ def register(sub) -> None:
 
 def run(args) -> int:
     from agility_metrics.compare import compare
-    from agility_sim.errors import InputRangeError
 
     if not (math.isfinite(args.alt_ft) and 0.0 <= args.alt_ft <= 60000.0):
         raise InputRangeError("--alt-ft", args.alt_ft, "0..60000 ft")

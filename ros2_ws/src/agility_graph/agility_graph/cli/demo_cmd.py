@@ -16,6 +16,8 @@ from typing import NamedTuple
 
 from agility_metrics.display import label, metric_factor
 from agility_metrics.study.settings import KALVISTE_CONTROLS, SCISSORS_GEOMETRY
+from agility_sim.card import entry_of
+from agility_sim.maneuvers import build_maneuver, fly
 from agility_sim.units import DEG_RAD, FT_M
 
 from agility_graph.cli.common import (
@@ -27,6 +29,7 @@ from agility_graph.cli.common import (
     graph_domain,
     print_json,
 )
+from agility_graph.cli.summary import run_summary
 
 FT_S = FT_M  # ft*s -> m*s
 PER_FT2S2 = 1.0 / FT_M**2  # 1/(ft*s)^2 -> 1/(m*s)^2
@@ -111,10 +114,6 @@ def register(sub) -> None:
 
 
 def _fly_headless(ac, entries) -> list[dict]:
-    from agility_sim.maneuvers import fly
-
-    from agility_graph.cli.summary import run_summary
-
     out = []
     for e in entries:
         man = _build(e)
@@ -124,14 +123,10 @@ def _fly_headless(ac, entries) -> list[dict]:
 
 
 def _build(e: Entry):
-    from agility_sim.maneuvers import build_maneuver
-
     return build_maneuver(e.name, e.overrides, mach=e.mach)
 
 
 def _fly_graph(args, entries) -> tuple[list[dict], Path]:
-    from agility_sim.card import entry_of
-
     from agility_graph.cli.graph_runs import run_graph, summaries_from_bag
     from agility_graph.launcher import project_root, run_card, utc_stamp
 

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from agility_sim.errors import InputRangeError
+from agility_sim.errors import InputRangeError, UnknownNameError
 from agility_sim.maneuvers import MANEUVERS, build_maneuver, fly
 from agility_sim.maneuvers.library import COMMON_PARAMS, parse_value
 
@@ -68,8 +68,6 @@ def prepare(args):
     """Aircraft and maneuver from the arguments (validated)."""
     ac = get_aircraft(args.aircraft)
     if args.maneuver not in MANEUVERS:
-        from agility_sim.errors import UnknownNameError
-
         raise UnknownNameError("maneuver", args.maneuver, list(MANEUVERS))
     spec = MANEUVERS[args.maneuver]
     mach = check_mach(ac, spec.mach if args.mach is None else args.mach)

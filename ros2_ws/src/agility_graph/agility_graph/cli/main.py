@@ -6,6 +6,7 @@ import importlib
 import pkgutil
 import sys
 
+import agility_graph.cli as pkg
 from agility_graph.cli.common import OneLineParser, fail, flush_stdout, run_guarded
 
 DESCRIPTION = """agility: a workbench for fighter-aircraft agility metrics (Fox, AFIT 1991).
@@ -21,7 +22,6 @@ def build_parser() -> OneLineParser:
     parser = OneLineParser(prog="agility", description=DESCRIPTION,
                            formatter_class=__import__("argparse").RawDescriptionHelpFormatter)
     sub = parser.add_subparsers(dest="command", metavar="COMMAND", parser_class=OneLineParser)
-    import agility_graph.cli as pkg
 
     modules = sorted(m.name for m in pkgutil.iter_modules(pkg.__path__) if m.name.endswith("_cmd"))
     for name in modules:

@@ -6,6 +6,10 @@ import argparse
 import math
 import sys
 
+from agility_metrics.display import display, label
+
+from agility_graph.cli.common import check_output_path, fail, print_json
+
 EPILOG = """examples:
   agility reduce bags/reference/run                      # a bag of this project
   agility reduce run.csv --report out/reduction          # ./agility fly --csv output
@@ -45,8 +49,6 @@ def _options(args):
     from agility_metrics.reduction import ReduceOptions, load_channel_map
     from agility_metrics.reduction.derive import Conditioning
 
-    from agility_graph.cli.common import check_output_path, fail
-
     if not (math.isfinite(args.smooth_window) and 0.05 <= args.smooth_window <= 10.0):
         fail(f"--smooth-window {args.smooth_window}: allowed 0.05..10 s")
     if not (math.isfinite(args.min_rate) and 0.0 <= args.min_rate <= 10000.0):
@@ -61,8 +63,6 @@ def _options(args):
 
 
 def print_text(red) -> None:
-    from agility_metrics.display import display, label
-
     for inp in red.inputs:
         if inp.error:
             print(f"{inp.path}: NOT REDUCED: {inp.error}")
@@ -94,8 +94,6 @@ def print_text(red) -> None:
 def run(args) -> int:
     from agility_metrics.reduction import reduce_inputs
     from agility_metrics.reduction.tables import reduction_dict
-
-    from agility_graph.cli.common import print_json
 
     options = _options(args)
     red = reduce_inputs(args.inputs, options)

@@ -8,6 +8,7 @@ import sys
 from pathlib import Path
 
 from agility_graph.cli.common import add_domain_arg, fail, graph_domain, print_json
+from agility_graph.cli.summary import print_summary
 
 
 def register(sub) -> None:
@@ -69,8 +70,6 @@ def run(args) -> int:
     if args.json:
         print_json(summaries[0] if len(summaries) == 1 else {"maneuvers": summaries})
     else:
-        from agility_graph.cli.summary import print_summary
-
         for s in summaries:
             print_summary(s)
     return 0 if result.ok else 1

@@ -10,6 +10,7 @@ from agility_sim.errors import AgilityError
 from agility_sim.units import LBF_N
 
 from agility_graph.cli.common import add_aircraft_arg, get_aircraft
+from agility_graph.cli.correlate_cmd import correlate
 
 
 def register(sub) -> None:
@@ -118,7 +119,5 @@ def run(args) -> int:
     sys.stderr.write("agility study: " + ", ".join(f"{v} {k}" for k, v in counts.items())
                      + "\n")
     if not args.no_report:
-        from agility_graph.cli.correlate_cmd import correlate
-
         correlate(bags, out, ids={s.run_id for s in specs})
     return 1 if failed else 0

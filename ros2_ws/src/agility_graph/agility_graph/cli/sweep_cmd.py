@@ -5,6 +5,8 @@ from __future__ import annotations
 import sys
 from pathlib import Path
 
+from agility_metrics.sweep.design import design_count
+from agility_metrics.sweep.spec import EXAMPLE, load_spec
 from agility_sim.errors import AgilityError
 
 
@@ -37,8 +39,6 @@ def register(sub) -> None:
 
 
 def run(args) -> int:
-    from agility_metrics.sweep.spec import EXAMPLE, load_spec
-
     if args.example:
         sys.stdout.write(EXAMPLE)
         return 0
@@ -52,7 +52,6 @@ def run(args) -> int:
     if args.serial and args.scheduler:
         raise AgilityError("--serial and --scheduler: choose one")
     spec = load_spec(args.spec)
-    from agility_metrics.sweep.design import design_count
     from agility_metrics.sweep.run import run_sweep
 
     n = design_count(spec)

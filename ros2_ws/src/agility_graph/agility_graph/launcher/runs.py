@@ -11,6 +11,8 @@ import tempfile
 from collections.abc import Callable, Sequence
 from pathlib import Path
 
+from agility_metrics import __version__
+from agility_metrics.bag import open_bag, read_run
 from agility_sim.card import CardEntry, encode_entry
 
 from agility_graph.launcher.supervisor import Graph, GraphResult, LaunchError
@@ -25,8 +27,6 @@ from agility_graph.qos import METRIC, METRICS, RECORDED
 
 def software_version() -> str:
     """agility version, plus the git commit when run from a checkout."""
-    from agility_metrics import __version__
-
     v = f"agility {__version__}"
     root = os.environ.get("AGILITY_ROOT")
     if root:
@@ -139,8 +139,6 @@ def run_card(card: Sequence[CardEntry], aircraft: str = "f99a", bag: Path | str 
 def replayable(b) -> int:
     """How many maneuvers a replay of bag ``b`` plays: the finished ones, and of a bag read
     with recovery also the one it was cut in (the player ends it where the bag ends)."""
-    from agility_metrics.bag import read_run
-
     runs = read_run(b)
     if b.recovered:
         return sum(1 for r in runs if len(r.history["time_s"]))
@@ -152,8 +150,6 @@ def replay(bag: Path | str, rate: float = 0.0, recover: bool = False,
            quiet: bool = True, log_dir: Path | None = None, on_metrics=None,
            domain_id: int | None = None) -> GraphResult:
     """Replay a bag with the player and recompute its metrics with the metric nodes."""
-    from agility_metrics.bag import open_bag
-
     bag = Path(bag).resolve()
     b = open_bag(bag, recover=recover)
     if n_maneuvers is None:

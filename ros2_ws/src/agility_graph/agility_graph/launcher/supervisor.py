@@ -30,8 +30,11 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 import yaml
+from agility_msgs.msg import AgilityMetricArray, ManeuverEvent
 from agility_sim.events import EventKind, is_closing
 
+from agility_graph.drain import take_pending
+from agility_graph.executor import WaitSetExecutor
 from agility_graph.launcher.domains import DomainLease, child_environment, lease
 from agility_graph.launcher.topology import LAUNCHER, NodeSpec, expected_counts
 from agility_graph.qos import CLOCK, EVENT, GO, METRICS, READY
@@ -237,7 +240,6 @@ class Graph:
     # -- ROS side --------------------------------------------------------------------------
     def _open_ros(self):
         import rclpy
-        from agility_msgs.msg import AgilityMetricArray, ManeuverEvent
         from rclpy.context import Context
         from rclpy.signals import SignalHandlerOptions
         from std_msgs.msg import String, UInt32
@@ -261,7 +263,6 @@ class Graph:
         self.clock_sub = self.node.create_subscription(
             Clock, CLOCK.name, lambda _msg: None,
             QoSProfile(depth=1, reliability=ReliabilityPolicy.BEST_EFFORT))
-        from agility_graph.executor import WaitSetExecutor
 
         self.executor = WaitSetExecutor(context=self.context)
         self.executor.polled.add(self.clock_sub)
@@ -279,8 +280,6 @@ class Graph:
             rclpy.try_shutdown(context=self.context)
 
     def _stalled(self, i: int) -> bool:
-        from agility_graph.drain import take_pending
-
         if take_pending(self.clock_sub, limit=1):
             self.progress = time.monotonic()
         if time.monotonic() - self.progress < self.stall_timeout_s:

@@ -21,7 +21,8 @@ from __future__ import annotations
 
 import time
 
-from agility_metrics.bag import open_bag
+from agility_metrics.bag import BagMessage, open_bag
+from agility_msgs.msg import ManeuverEvent
 from agility_sim.events import is_closing
 from rclpy.duration import Duration
 
@@ -94,8 +95,6 @@ class Player(GraphNode):
 
     def end_where_the_bag_ends(self, bag) -> None:
         """Close an unfinished last maneuver with an ABORT at its last recorded state."""
-        from agility_metrics.bag import BagMessage
-        from agility_msgs.msg import ManeuverEvent
         from rclpy.serialization import serialize_message
 
         if not self.segments:

@@ -15,6 +15,7 @@ import json
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from agility_sim.input_files import InputFileError, check_regular_file
 from rosbags.typesys.store import Typestore
 
 from agility_metrics.bag import topics
@@ -113,8 +114,6 @@ def _check_path(p: Path) -> None:
 
 def _regular(f: Path) -> None:
     """A FIFO or device is refused before it is opened (it would block or never end)."""
-    from agility_sim.input_files import InputFileError, check_regular_file
-
     try:
         check_regular_file(f, "bag file")
     except InputFileError as exc:

@@ -15,11 +15,13 @@ from pathlib import Path
 
 import numpy as np
 from agility_sim.events import EventKind, event_dicts, is_closing
+from agility_sim.sim import Outputs
 from agility_sim.state import FLAG_ENDED
 
 from agility_metrics.bag import topics
 from agility_metrics.bag.errors import BagError
-from agility_metrics.bag.reader import RUN_INFO_KEY, RUN_INFO_TOPIC, Bag
+from agility_metrics.bag.reader import RUN_INFO_KEY, RUN_INFO_TOPIC, Bag, open_bag
+from agility_metrics.bag.typestore import typestore
 from agility_metrics.bag.writer import BagWriter
 
 STATE_TOPIC = topics.STATE.name
@@ -42,8 +44,6 @@ class ManeuverRecord:
 
 
 def _channels() -> tuple[str, ...]:
-    from agility_sim.sim import Outputs
-
     return Outputs._fields
 
 
@@ -113,8 +113,6 @@ def read_run(bag: Bag) -> list[ManeuverRecord]:
 
 def read_history(path: str | Path) -> dict[str, np.ndarray]:
     """The state history (SI Outputs channels) of the bag's first maneuver."""
-    from agility_metrics.bag import open_bag
-
     runs = read_run(open_bag(path))
     if not runs:
         raise ValueError(f"{path}: no maneuver in the bag")
@@ -123,8 +121,6 @@ def read_history(path: str | Path) -> dict[str, np.ndarray]:
 
 def read_events(path: str | Path) -> list[dict]:
     """The events of the bag's first maneuver, as the headless run's event dicts."""
-    from agility_metrics.bag.reader import open_bag
-
     runs = read_run(open_bag(path))
     return event_dicts(runs[0].events if runs else [])
 
@@ -140,8 +136,6 @@ def write_run(path: str | Path, history: dict, events: list[dict], maneuver: str
     """Write one headless maneuver (``history``: Outputs channels; ``events``: the headless
     event dicts) as a new bag in the recorded format; ``info`` is the run description.
     Log times are sim times, as the recorder writes them."""
-    from agility_metrics.bag.typestore import typestore
-
     store = typestore()
     State = store.types[STATE_TYPE]
     Event = store.types[EVENT_TYPE]

@@ -19,6 +19,7 @@ from pathlib import Path
 
 import numpy as np
 from agility_sim.aircraft import Aircraft
+from agility_sim.errors import UnknownNameError
 from agility_sim.maneuvers import build_maneuver, fly
 from agility_sim.maneuvers import laws as L
 from agility_sim.maneuvers.library import Initial
@@ -44,8 +45,6 @@ CONTROLS = {"aircraft": ({}, "aircraft's roll and g-onset limits"),
 def controls_params(controls: str) -> dict[str, float]:
     """The maneuver parameters of a ``controls`` choice (see the module docstring)."""
     if controls not in CONTROLS:
-        from agility_sim.errors import UnknownNameError
-
         raise UnknownNameError("controls", controls, list(CONTROLS))
     return dict(CONTROLS[controls][0])
 

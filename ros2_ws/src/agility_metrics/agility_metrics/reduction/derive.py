@@ -42,6 +42,7 @@ from agility_sim.channels import CHANNELS, TIME
 from agility_sim.units import G0_MPS2 as G0
 
 from agility_metrics.metrics import derivatives
+from agility_metrics.point import load_factor_available
 
 #: Noise floor per kind [SI]: a channel whose estimated white-noise level exceeds it is
 #: smoothed. Clean simulated data at 20-100 Hz stays far below these.
@@ -255,8 +256,6 @@ def derive(h: dict[str, np.ndarray], weight_n: float | None, aircraft, cfg: Cond
         if not have("weight_rate_n_s"):
             put("weight_rate_n_s", rate(t, w, max(win, 2.0)), "SG derivative of weight")
     if not have("load_factor_available") and aircraft is not None and have("mach"):
-        from agility_metrics.point import load_factor_available
-
         n_av, _ = load_factor_available(aircraft, alt, h["mach"], w)
         put("load_factor_available", n_av, f"aircraft model {aircraft.name}")
     if not have("specific_energy_m"):

@@ -28,8 +28,9 @@ from agility_metrics.reduction.channel_map import (
     project_csv_map,
 )
 from agility_metrics.reduction.csv_reader import read_csv
-from agility_metrics.reduction.errors import UnreadableError
+from agility_metrics.reduction.errors import ChannelMapError, UnreadableError
 from agility_metrics.reduction.timeseries import Series
+from agility_metrics.reduction.units import unit
 
 
 @dataclass
@@ -85,9 +86,6 @@ def extract(path: str | Path, cmap: ChannelMap | None = None) -> Extracted:
         unit_src = src
         if not src.units_given and src.range is None and src.field in table.units \
                 and not cmap.origin.startswith("builtin"):
-            from agility_metrics.reduction.errors import ChannelMapError
-            from agility_metrics.reduction.units import unit
-
             try:
                 unit_src = _with_unit(src, unit(table.units[src.field], "units row"))
             except ChannelMapError:

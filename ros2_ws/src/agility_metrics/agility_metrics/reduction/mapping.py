@@ -25,6 +25,9 @@ from agility_metrics.maneuver_metrics import (
     compute_maneuver_metrics,
     metric_context,
 )
+from agility_metrics.metrics import events as ev
+from agility_metrics.metrics import mcatee
+from agility_metrics.metrics.result import result
 from agility_metrics.reduction.detect import TestPoint
 
 TARGET_STEP_RAD = 5.0 * DEG
@@ -88,10 +91,6 @@ def level_turn_metrics(tp: TestPoint, h: Mapping[str, np.ndarray]) -> dict[str, 
     :mod:`maneuver_metrics` has no level-turn entry (the library flies level turns only as
     set-up); these come from the metrics package's own functions, over the steady part.
     """
-    from agility_metrics.metrics import events as ev
-    from agility_metrics.metrics import mcatee
-    from agility_metrics.metrics.result import result
-
     t0, t1 = tp.core
     t = np.asarray(h[TIME], dtype=float)
     cond = {"window_start_s": t0, "window_end_s": t1,

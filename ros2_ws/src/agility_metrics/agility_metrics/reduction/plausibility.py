@@ -12,6 +12,7 @@ from __future__ import annotations
 import math
 
 import numpy as np
+from agility_sim.channels import si_units
 
 _PI = math.pi
 
@@ -55,8 +56,6 @@ def _fmt(x: float) -> str:
 
 def limits_text(name: str) -> str:
     """The plausible range of a channel as text with its unit, e.g. ``-1000..4e+04 m``."""
-    from agility_sim.channels import si_units
-
     lo, hi, _ = LIMITS[name]
     return f"{_fmt(lo)}..{_fmt(hi)} {si_units(name)}"
 

@@ -16,6 +16,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
+from agility_sim.aircraft import aircraft_from_text, load_aircraft
 from agility_sim.channels import CHANNELS, TIME
 
 from agility_metrics.maneuver_metrics import MetricResult
@@ -23,7 +24,7 @@ from agility_metrics.reduction import crosscheck, mapping
 from agility_metrics.reduction.channel_map import ChannelMap
 from agility_metrics.reduction.derive import Conditioning, Notes, derive, smooth_noisy
 from agility_metrics.reduction.detect import TestPoint, Thresholds, detect
-from agility_metrics.reduction.errors import ReductionError, UnreadableError
+from agility_metrics.reduction.errors import ChannelMapError, ReductionError, UnreadableError
 from agility_metrics.reduction.extract import Extracted, extract
 from agility_metrics.reduction.plausibility import limits_text
 from agility_metrics.reduction.timeseries import (
@@ -125,8 +126,6 @@ class Reduction:
 
 
 def _aircraft(name: str):
-    from agility_sim.aircraft import load_aircraft
-
     return load_aircraft(name)
 
 
@@ -136,8 +135,6 @@ def _recorded_aircraft(ex: Extracted, res: InputResult):
     if not isinstance(a, dict) or not isinstance(a.get("text"), str):
         return None
     try:
-        from agility_sim.aircraft import aircraft_from_text
-
         ac = aircraft_from_text(a["text"], str(a.get("source", "<run info>")))
     except Exception as exc:  # noqa: BLE001 - a bad recorded model falls back to the default
         res.issues.append(f"recorded aircraft model unusable ({type(exc).__name__}); "
@@ -199,8 +196,6 @@ def reduce_input(path: str | Path, options: ReduceOptions) -> InputResult:
 
 
 def _reduce_into(res: InputResult, options: ReduceOptions) -> None:
-    from agility_metrics.reduction.errors import ChannelMapError
-
     ex = extract(res.path, options.channel_map)
     res.kind, res.map_name, res.map_origin = ex.kind, ex.cmap.name, ex.cmap.origin
     res.issues, res.events, res.live_metrics = ex.issues, ex.events, ex.live_metrics

@@ -22,6 +22,7 @@ from agility_sim.units import KT_MPS as KT
 from agility_metrics.display import display
 from agility_metrics.jsonio import to_jsonable
 from agility_metrics.reduction import derive, detect, mapping
+from agility_metrics.reduction.errors import ReductionError
 from agility_metrics.reduction.reduce import InputResult, Reduction, TestPointResult
 from agility_metrics.reduction.tables import metric_rows, reduction_dict, test_point_rows
 
@@ -194,8 +195,6 @@ def _input_block(inp: InputResult) -> str:
 
 def write_report(red: Reduction, out: str | Path, plots: bool = True) -> Path:
     """Write the report into ``out`` (created); returns the path of index.html."""
-    from agility_metrics.reduction.errors import ReductionError
-
     out = Path(out)
     try:
         (out / "plots").mkdir(parents=True, exist_ok=True)

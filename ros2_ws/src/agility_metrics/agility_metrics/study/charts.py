@@ -7,6 +7,8 @@ import math
 from pathlib import Path
 
 from agility_metrics.study.correlate import Bar, Figure
+from agility_metrics.study.fit import fit_series, percent_change
+from agility_metrics.study.thesis_tables import DESIGN_MODES, MODE_LABELS
 
 
 def draw_figure(fig: Figure, ours: list[Bar], thesis: list[Bar], path: Path,
@@ -59,9 +61,6 @@ def draw_parametric(series_ours, series_thesis, path_values: Path, path_pct: Pat
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-
-    from agility_metrics.study.fit import fit_series, percent_change
-    from agility_metrics.study.thesis_tables import DESIGN_MODES, MODE_LABELS
 
     figs = [plt.subplots(figsize=(7.5, 5.0)) for _ in range(2)]
     for i, mode in enumerate(DESIGN_MODES):

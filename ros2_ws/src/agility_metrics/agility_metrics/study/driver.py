@@ -18,6 +18,9 @@ from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wai
 from dataclasses import dataclass
 from pathlib import Path
 
+from agility_sim.aircraft import load_aircraft
+
+from agility_metrics.study.headless import fly_batch, fly_one, group_runs
 from agility_metrics.study.matrix import RunSpec
 from agility_metrics.study.records import (
     FAILURE_GRAPH,
@@ -26,6 +29,7 @@ from agility_metrics.study.records import (
     failed,
     is_finished,
     record_of,
+    write_bag,
     write_record,
 )
 
@@ -77,10 +81,6 @@ class Outcome:
 def headless_worker(specs: Sequence[RunSpec], aircraft_name: str, bags: str, dt_s: float,
                     write_bags: bool = True) -> list[Outcome]:
     """Fly one batch headless, measure and record each run (in a worker process)."""
-    from agility_sim.aircraft import load_aircraft
-
-    from agility_metrics.study.headless import fly_batch, fly_one
-
     ac = load_aircraft(aircraft_name)
     try:
         flown = fly_batch(specs, ac, dt_s)
@@ -104,8 +104,6 @@ def headless_worker(specs: Sequence[RunSpec], aircraft_name: str, bags: str, dt_
                              "headless")
                 traceback.print_exc(file=sys.stderr)
             if write_bags and rec.status != "failed":
-                from agility_metrics.study.records import write_bag
-
                 try:
                     rec.bag = write_bag(bags, rec, ac)
                 except Exception as exc:  # noqa: BLE001 - the flight stands; say why no bag
@@ -169,8 +167,6 @@ def run_matrix(specs: Sequence[RunSpec], bags: str | Path, aircraft: str = "f99a
             todo.append(s)
     jobs = bound_jobs(jobs, len(todo), headless)
     if headless:
-        from agility_metrics.study.headless import group_runs
-
         # small batches keep every worker busy; a batch costs about as much as one run
         size = max(1, -(-len(todo) // (jobs * 2))) if jobs > 1 else 64
         tasks = [(headless_worker, (g, aircraft, bags, dt_s, write_bags))

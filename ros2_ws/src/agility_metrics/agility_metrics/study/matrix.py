@@ -27,6 +27,8 @@ import json
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 
+from agility_sim.maneuvers.library import COMMON_PARAMS, MANEUVERS
+
 from agility_metrics.study.settings import (
     CONTROL_SETTINGS,
     DESIGN_SETTINGS,
@@ -118,8 +120,6 @@ def design_overrides(mode: str, level_pct: float, weight0_lb: float) -> dict[str
 
 def normalize_params(maneuver: str, params: dict[str, float]) -> dict[str, float]:
     """The parameters without those equal to the maneuver library's defaults."""
-    from agility_sim.maneuvers.library import COMMON_PARAMS, MANEUVERS
-
     defaults = {k: v[0] for k, v in {**MANEUVERS[maneuver].params, **COMMON_PARAMS}.items()}
     return {k: float(v) for k, v in sorted(params.items()) if defaults.get(k) != float(v)}
 

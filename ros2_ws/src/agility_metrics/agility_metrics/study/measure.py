@@ -30,8 +30,12 @@ import math
 from collections.abc import Mapping
 
 import numpy as np
+from agility_sim.aircraft import load_aircraft
 
+from agility_metrics.maneuver_metrics import compute_maneuver_metrics, metric_context
+from agility_metrics.metrics import eidetics
 from agility_metrics.metrics.registry import thesis_keys
+from agility_metrics.study import pointrows
 
 NAN = math.nan
 
@@ -56,8 +60,6 @@ SCISSORS_KEYS = thesis_keys("scissors")
 
 def maneuver_metrics(rec, aircraft) -> dict[str, dict]:
     """The time-history metrics of a run, under thesis row keys."""
-    from agility_metrics.maneuver_metrics import compute_maneuver_metrics, metric_context
-
     h: Mapping[str, np.ndarray] = rec.history
     name = rec.spec.maneuver
     ctx = metric_context(aircraft, name, h, params=rec.spec.params)
@@ -77,8 +79,6 @@ def maneuver_metrics(rec, aircraft) -> dict[str, dict]:
 
 def _pitch_rates(h, proxy) -> dict[str, dict]:
     """Tables 29/31's mean pitch rates over 1 s and 5 s, from the proxy's own window start."""
-    from agility_metrics.metrics import eidetics
-
     t0 = proxy.window_start_s
     if not math.isfinite(t0):
         return {}
@@ -90,18 +90,12 @@ def _pitch_rates(h, proxy) -> dict[str, dict]:
 
 def point_metrics_of(rec, aircraft) -> dict[str, dict]:
     """Model-based metrics at the run's initial condition and design (point_metrics)."""
-    try:
-        from agility_metrics.study import pointrows
-    except ImportError:
-        return {}
     return pointrows.point_rows(rec, aircraft)
 
 
 def measure_run(rec, aircraft=None) -> dict[str, dict]:
     """Every thesis-row metric of one run (SI), each with units, validity, reason, source."""
     if aircraft is None:
-        from agility_sim.aircraft import load_aircraft
-
         aircraft = load_aircraft(rec.aircraft)
     out: dict[str, dict] = {}
     if rec.history:

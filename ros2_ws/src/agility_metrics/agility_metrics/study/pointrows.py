@@ -22,6 +22,9 @@ import math
 import numpy as np
 from agility_sim.units import FT_M, LBF_N
 
+from agility_metrics import point_metrics as pm
+from agility_metrics.point import corner
+
 #: the axial agility's transition time as the thesis took it (point_metrics.AA_TRANSITIONS):
 #: Tables 10-12 at a point (2.0 s: Table 10's 190.7 ft/s^2 is our 381 ft/s Delta P_s over
 #: 2.0 s), Table 32 as Eq. 3's spool time (its 2-6 s are 4 s x (1 + d))
@@ -48,8 +51,6 @@ def _design(rec, aircraft) -> dict:
 
 def point_rows(rec, aircraft) -> dict[str, dict]:
     """The point-metric rows that apply to ``rec`` (see the module docstring), SI."""
-    from agility_metrics import point_metrics as pm
-
     spec = rec.spec
     # one-element arrays: the point metrics are vectorised, and shape-(1,) inputs keep every
     # table lookup on its array path
@@ -99,9 +100,6 @@ def point_rows(rec, aircraft) -> dict[str, dict]:
 
 def _table13(aircraft, h, kw) -> dict[str, dict]:
     """Corner turn rate, TA at the corner and the TA maximum (Mach sweep), Table 13."""
-    from agility_metrics import point_metrics as pm
-    from agility_metrics.point import corner
-
     cm, _ = corner(aircraft, h, kw["weight_n"], kw["wing_area_scale"])
     cm = np.asarray(cm, dtype=float).reshape(1)
     at_c = pm.torsional_agility_point(aircraft, h, cm, **kw)
@@ -124,8 +122,6 @@ def ta_maximum(aircraft, altitude_m: float, capture_times_s=None,
     ``capture_times_s`` replaces the values of the aircraft's roll-capture table (same load
     factors) to show how the maximum moves with the capture time near 10 g (Table 13).
     """
-    from agility_metrics import point_metrics as pm
-
     sweep = pm.torsional_agility_point(aircraft, np.full_like(TA_SWEEP_MACH, altitude_m),
                                        TA_SWEEP_MACH, **design)
     ta = sweep.value_rad_s2

@@ -17,7 +17,13 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
+from agility_sim.aircraft import load_aircraft
+from agility_sim.card import CardEntry, run_info
+from agility_sim.input_files import MAX_JSON_BYTES, InputFileError, read_text
 
+from agility_metrics.bag.metadata import update_custom_data
+from agility_metrics.bag.reader import open_bag
+from agility_metrics.bag.runs import read_history, write_run
 from agility_metrics.jsonio import to_jsonable
 from agility_metrics.study.matrix import RunSpec
 from agility_metrics.study.measure import measure_run
@@ -130,8 +136,6 @@ def read_record(d: str | Path, with_history: bool = True, prefer_bag: bool = Tru
 def _read_meta(f: Path) -> dict:
     """A run record's JSON object; ValueError (one line) if it is not one, OSError if the
     file cannot be read."""
-    from agility_sim.input_files import MAX_JSON_BYTES, InputFileError, read_text
-
     try:
         meta = json.loads(read_text(f, "run record", MAX_JSON_BYTES))
     except InputFileError as exc:
@@ -149,8 +153,6 @@ def _read_meta(f: Path) -> dict:
 
 def _history_from_bag(path: Path) -> dict[str, np.ndarray]:
     """The AircraftState time history of a recorded bag (SI channel names)."""
-    from agility_metrics.bag.runs import read_history
-
     return read_history(path)
 
 
@@ -165,8 +167,6 @@ def study_info(rec: RunRecord) -> dict:
 
 def graph_run_info(rec: RunRecord, aircraft) -> dict:
     """The run description in the graph's own format (agility_sim.card.run_info)."""
-    from agility_sim.card import CardEntry, run_info
-
     entry = CardEntry(rec.spec.maneuver, rec.spec.mach, rec.spec.altitude_ft,
                       dict(rec.spec.params))
     return run_info(aircraft, [entry], rec.dt_s, rec.mode)
@@ -174,14 +174,10 @@ def graph_run_info(rec: RunRecord, aircraft) -> dict:
 
 def annotate(bag: Path, rec: RunRecord) -> None:
     """Add the study description to a closed bag's metadata.yaml custom_data (atomic)."""
-    from agility_metrics.bag.metadata import update_custom_data
-
     update_custom_data(Path(bag), STUDY_KEY, json.dumps(study_info(rec), sort_keys=True))
 
 
 def read_study_info(bag: Path) -> dict:
-    from agility_metrics.bag import open_bag
-
     text = open_bag(bag).custom_data.get(STUDY_KEY, "")
     return json.loads(text) if text else {}
 
@@ -191,16 +187,12 @@ def write_bag(root: str | Path, rec: RunRecord, aircraft=None) -> str:
     run directory ('' if the record has no history)."""
     import shutil
 
-    from agility_metrics.bag.runs import write_run
-
     if not rec.history:
         return ""
     d = Path(root) / rec.spec.run_id / BAG_SUBDIR
     if d.exists():
         shutil.rmtree(d)  # an unfinished earlier attempt
     if aircraft is None:
-        from agility_sim.aircraft import load_aircraft
-
         aircraft = load_aircraft(rec.aircraft)
     write_run(d, rec.history, rec.events, rec.spec.maneuver, graph_run_info(rec, aircraft),
               rec.dt_s, {STUDY_KEY: json.dumps(study_info(rec), sort_keys=True)})

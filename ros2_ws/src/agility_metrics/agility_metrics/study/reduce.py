@@ -9,15 +9,16 @@ from __future__ import annotations
 
 from pathlib import Path
 
+from agility_sim.aircraft import load_aircraft
+
+from agility_metrics.study.measure import measure_run
 from agility_metrics.study.records import FAILURE_RUN, RunRecord, list_runs, read_record
 from agility_metrics.study.results import ResultSet
+from agility_metrics.trajectory import trajectory_outputs
 
 
 def reduce_record(rec: RunRecord, aircraft=None) -> RunRecord:
     """Recompute a record's trajectory outputs and metrics from its time history."""
-    from agility_metrics.study.measure import measure_run
-    from agility_metrics.trajectory import trajectory_outputs
-
     if rec.status == "failed" or not rec.history:
         return rec
     rec.outputs = trajectory_outputs(rec.history)
@@ -28,8 +29,6 @@ def reduce_record(rec: RunRecord, aircraft=None) -> RunRecord:
 def load_results(bags: str | Path, reduce: bool = True,
                  ids: set[str] | None = None) -> tuple[ResultSet, list[str]]:
     """Every run under ``bags`` (only ``ids`` if given), reduced; and the problems met."""
-    from agility_sim.aircraft import load_aircraft
-
     problems: list[str] = []
     records: list[RunRecord] = []
     aircraft: dict[str, object] = {}

@@ -17,6 +17,7 @@ from pathlib import Path
 
 from agility_metrics.study import compare
 from agility_metrics.study.causes import cause_of
+from agility_metrics.study.charts import draw_figure, draw_parametric
 from agility_metrics.study.compare import BASELINE_TOLERANCE, SIGN_TARGET  # noqa: F401
 from agility_metrics.study.correlate import (
     APPLICABLE_DESIGN,
@@ -283,8 +284,6 @@ def write_correlation(pairs, out: Path, charts: bool = True) -> list[Path]:
                          b.a_traj, b.required_pct, tt.a_metric if tt else "",
                          tt.a_traj if tt else "", tt.required_pct if tt else ""])
         if charts:
-            from agility_metrics.study.charts import draw_figure
-
             pngs.append(draw_figure(fig, o, t, out / "charts" / f"figure_{fig.number:02d}.png"))
             if fig.all_metrics and fig.number >= FIRST_APPENDIX_C_FIGURE:
                 # our subset view beside the thesis's all-metrics plot
@@ -356,8 +355,6 @@ def build_report(res: ResultSet, out: str | Path, charts: bool = True,
     s.figures = figure_summary()
     write_correlation(figure_pairs(ours), out, charts)
     if charts:
-        from agility_metrics.study.charts import draw_parametric
-
         draw_parametric(res.series, thesis_series, out / "charts" / "figure_50.png",
                         out / "charts" / "figure_51.png")
     (out / "summary.json").write_text(json.dumps(s.to_json(), indent=1, default=str))

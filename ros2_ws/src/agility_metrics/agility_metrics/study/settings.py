@@ -46,6 +46,12 @@ from __future__ import annotations
 from collections.abc import Callable
 from dataclasses import dataclass, field
 
+from agility_sim.aircraft import load_aircraft
+from agility_sim.maneuvers import build_maneuver, fly
+from agility_sim.units import FT_M
+
+from agility_metrics.trajectory import trajectory_outputs
+
 #: 100 g/s: "unlimited" g-onset (the aircraft file's limit is 10 g/s)
 UNLIMITED_G_ONSET_SCALE = 10.0
 #: the thesis's Kalviste/Dorn combat cycles: no control-rate limits (see above)
@@ -128,12 +134,6 @@ def calibrate_scissors(legs_deg=range(71, 78), reversals: float = 1.0,
                        aircraft: str = "f99a") -> list[tuple[float, float, float, float]]:
     """Fly the scissors for each leg heading; (leg, distance ft, time s, score) per leg,
     score = (d/d* - 1)^2 + (t/t* - 1)^2 against Table 24's baseline. Headless, ~1 s a leg."""
-    from agility_sim.aircraft import load_aircraft
-    from agility_sim.maneuvers import build_maneuver, fly
-    from agility_sim.units import FT_M
-
-    from agility_metrics.trajectory import trajectory_outputs
-
     ac = load_aircraft(aircraft)
     rows = []
     for leg in legs_deg:

@@ -33,6 +33,7 @@ import pyarrow.parquet as pq
 
 from agility_metrics.sweep.design import build_designs, factors_of
 from agility_metrics.sweep.spec import SpecError, SweepSpec
+from agility_metrics.sweep.tasks import fly_piece, pieces
 
 PARTITIONS = "partitions"
 #: task retries after an exception (a killed worker is rescheduled by the scheduler itself)
@@ -105,8 +106,6 @@ def _mask(spec: SweepSpec, designs: dict, c: Piece):
 
 def _task(spec: SweepSpec, what: str, aircraft: str, design_id, factors: dict,
           mask=None) -> pa.Table:
-    from agility_metrics.sweep.tasks import fly_piece
-
     return fly_piece(spec, what, aircraft, design_id, factors, mask)
 
 
@@ -206,8 +205,6 @@ def run_sweep(spec: SweepSpec, out: str | Path, client=None, resume: bool = Fals
     """Fly every piece not yet on disk (on ``client``, or serially in this process when
     it is None), then write the final table. ``on_piece`` is called after each piece is
     written (in completion order)."""
-    from agility_metrics.sweep.tasks import pieces
-
     out = Path(out)
     t0 = time.perf_counter()
     designs = build_designs(spec)

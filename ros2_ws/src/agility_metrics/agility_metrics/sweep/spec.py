@@ -13,9 +13,13 @@ import math
 import pathlib
 from dataclasses import asdict, dataclass, field
 
+from agility_sim.aircraft import load_aircraft
 from agility_sim.errors import AgilityError
 from agility_sim.input_files import MAX_YAML_BYTES, read_text
+from agility_sim.maneuvers.library import MANEUVERS, build_maneuver
 from agility_sim.yaml_doc import load_yaml
+
+from agility_metrics.point_metrics import point_metrics
 
 BUNDLED_DIR = pathlib.Path(__file__).resolve().parent / "specs"
 
@@ -99,9 +103,6 @@ class SweepSpec:
 def point_metric_names() -> tuple[str, ...]:
     """The keys of :func:`agility_metrics.point_metrics.point_metrics`."""
     import numpy as np
-    from agility_sim.aircraft import load_aircraft
-
-    from agility_metrics.point_metrics import point_metrics
 
     return tuple(point_metrics(load_aircraft("f99a"), np.array([3048.0]), np.array([0.5])))
 
@@ -148,8 +149,6 @@ class _Checker:
 
 
 def _maneuvers(c: _Checker, raw) -> tuple[ManeuverSpec, ...]:
-    from agility_sim.maneuvers.library import MANEUVERS, build_maneuver
-
     if not isinstance(raw, list) or not raw:
         raise c.fail("maneuvers", f"expected a non-empty list of maneuvers "
                                   f"({', '.join(MANEUVERS)})")
@@ -234,8 +233,6 @@ def _parameters(c: _Checker, raw, method: str) -> tuple[Parameter, ...]:
 
 def parse_spec(data, source: str = "<spec>") -> SweepSpec:
     """A validated :class:`SweepSpec` from parsed YAML; :class:`SpecError` on any problem."""
-    from agility_sim.aircraft import load_aircraft
-
     c = _Checker(source)
     top = ("name", "aircraft", "condition", "maneuvers", "point_metrics", "parameters",
            "design", "run")

@@ -31,7 +31,11 @@ from agility_sim.maneuvers import build_maneuver, fly
 from agility_sim.state import Design
 from agility_sim.units import FT_M, LBF_N
 
+from agility_metrics import point_metrics as pm
+from agility_metrics.maneuver_metrics import compute_maneuver_metrics, metric_context
+from agility_metrics.study.headless import event_dict
 from agility_metrics.sweep.spec import ManeuverSpec, SweepSpec
+from agility_metrics.trajectory import trajectory_outputs
 
 #: keys of agility_metrics.trajectory.trajectory_outputs (loop-top ones only for loops)
 TRAJECTORY_KEYS = ("time_s", "mach", "altitude_m", "true_airspeed_mps", "flight_path_angle_rad",
@@ -63,9 +67,6 @@ def _fly(m: ManeuverSpec, ac: Aircraft, f: dict, mach, alt, dt_s: float):
 
 def _measure(m: ManeuverSpec, man, ac: Aircraft, f1: dict, h: dict, events: list,
              cols: dict, i: int) -> None:
-    from agility_metrics.maneuver_metrics import compute_maneuver_metrics, metric_context
-    from agility_metrics.trajectory import trajectory_outputs
-
     out = trajectory_outputs(h)
     ok = bool(cols[f"{m.label}.completed"][i])
     for k in TRAJECTORY_KEYS:
@@ -85,8 +86,6 @@ def _measure(m: ManeuverSpec, man, ac: Aircraft, f1: dict, h: dict, events: list
 
 def fly_maneuver(spec: SweepSpec, m: ManeuverSpec, ac: Aircraft, f: dict, cols: dict) -> None:
     """Fly ``m`` for every design of the batch and put its columns into ``cols``."""
-    from agility_metrics.study.headless import event_dict
-
     n = len(cols["design_id"])
     mach, alt = _condition(spec, m, f, n)
     cols[f"{m.label}.completed"] = [False] * n
@@ -132,7 +131,6 @@ def point_columns(spec: SweepSpec, ac: Aircraft, f: dict, cols: dict) -> None:
     error leaves them null and says why in ``point.error``."""
     if not spec.point_metrics:
         return
-    from agility_metrics import point_metrics as pm
 
     n = len(cols["design_id"])
     mach, alt = _condition(spec, None, f, n)
