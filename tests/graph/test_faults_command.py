@@ -27,6 +27,15 @@ def _msg(**kw):
     return m
 
 
+def _taken(msg):
+    """(commands, problems) as flight_dynamics takes ``msg``: its CDR bytes, unpacked."""
+    from agility_graph.convert import command_from_bytes
+    from rclpy.serialization import serialize_message
+
+    got = command_from_bytes(serialize_message(msg))
+    return got.commands, got.problems
+
+
 BAD = {
     "nan roll": dict(roll_value=math.nan),
     "inf load factor": dict(normal_value=math.inf),
@@ -38,12 +47,11 @@ BAD = {
 
 @pytest.mark.parametrize("case", list(BAD), ids=list(BAD))
 def test_core_clamps_and_flags_a_malformed_command(case):
-    from agility_graph.convert import commands_from_msg
     from agility_sim.aircraft import load_aircraft
     from agility_sim.maneuvers import build_maneuver
     from agility_sim.maneuvers.runner import setup
 
-    cmd, problems = commands_from_msg(_msg(**BAD[case]))
+    cmd, problems = _taken(_msg(**BAD[case]))
     assert problems
     sim, state = setup(build_maneuver("loaded_roll"), load_aircraft("f99a"), 0.01)
     for _ in range(3):
@@ -54,9 +62,7 @@ def test_core_clamps_and_flags_a_malformed_command(case):
 
 
 def test_good_command_is_not_flagged():
-    from agility_graph.convert import commands_from_msg
-
-    _, problems = commands_from_msg(_msg())
+    _, problems = _taken(_msg())
     assert problems == []
 
 

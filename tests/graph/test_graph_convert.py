@@ -30,17 +30,20 @@ def flown():
 
 
 def test_state_round_trip_is_exact(flown):
-    from agility_graph.convert import outputs_from_msg, state_msg
+    """The node's bytes decode with rclpy to the outputs, and rclpy's bytes decode back."""
+    from agility_graph.convert import state_bytes, state_from_bytes
     from agility_msgs.msg import AircraftState
+    from agility_sim.maneuvers.runner import pack_outputs
 
     _, state, out, _ = flown
-    msg = deserialize_message(serialize_message(state_msg(out, 3, 50, 123_456_789)),
-                              AircraftState)
-    back = outputs_from_msg(msg)
+    msg = deserialize_message(state_bytes(out, 3, 50, 123_456_789), AircraftState)
     for f in out._fields:
-        assert float(getattr(back, f)) == float(getattr(out, f)), f
-    assert back.flags.dtype == np.uint32
+        assert float(getattr(msg, f)) == float(getattr(out, f)), f
     assert (msg.maneuver_index, msg.step, msg.header.stamp.nanosec) == (3, 50, 123_456_789)
+    assert msg.header.frame_id == "ned"
+    back = state_from_bytes(serialize_message(msg))
+    assert (back.maneuver_index, back.step, back.stamp_ns) == (3, 50, 123_456_789)
+    assert np.array_equal(back.outputs, pack_outputs(out))
 
 
 def test_history_from_messages_is_exact(flown):
@@ -55,29 +58,80 @@ def test_history_from_messages_is_exact(flown):
 
 
 def test_commands_round_trip_is_exact(flown):
-    from agility_graph.convert import command_msg, commands_from_msg
+    from agility_graph.convert import command_bytes, command_from_bytes
     from agility_msgs.msg import PilotCommand
 
     _, _, out, runner = flown
     cmd, _ = runner.update(out)
-    msg = deserialize_message(serialize_message(command_msg(cmd, 0, 51, 5)), PilotCommand)
-    back, problems = commands_from_msg(msg)
-    assert problems == []
-    for a, b in zip(cmd, back, strict=True):
+    msg = deserialize_message(command_bytes(cmd, 0, 51, 5), PilotCommand)
+    assert [float(getattr(msg, f)) for f in cmd._fields] == [float(x) for x in cmd]
+    back = command_from_bytes(serialize_message(msg))
+    assert back.problems == [] and (back.maneuver_index, back.step) == (0, 51)
+    for a, b in zip(cmd, back.commands, strict=True):
         assert float(a) == float(b)
 
 
 def test_the_pilot_gives_the_same_command_from_a_message(flown):
-    """The maneuver script's runner, fed the state rebuilt from its message."""
+    """The maneuver script's runner, fed the state as the node takes it (bytes)."""
     import copy
 
-    from agility_graph.convert import outputs_from_msg, state_msg
+    from agility_graph.convert import state_bytes, state_from_bytes
 
     _, _, out, runner = flown
     twin = copy.deepcopy(runner)
     a, _ = runner.update(out)
-    b, _ = twin.update(outputs_from_msg(state_msg(out, 0, 51, 0)))
+    b, _ = twin.update(state_from_bytes(state_bytes(out, 0, 51, 0)).outputs)
     assert [float(x) for x in a] == [float(x) for x in b]
+
+
+FLAT = ("agility_msgs/msg/AircraftState", "agility_msgs/msg/PilotCommand",
+        "agility_msgs/msg/ManeuverEvent", "rosgraph_msgs/msg/Clock",
+        "geometry_msgs/msg/PoseStamped", "builtin_interfaces/msg/Time")
+
+
+@pytest.mark.parametrize("type_name", FLAT)
+def test_flat_codec_equals_rclpy(type_name):
+    """Every field distinct (strings of several lengths, so the alignment after them
+    moves): the codec's bytes decode with rclpy, and rclpy's bytes decode with the codec,
+    to the same values; the lengths agree."""
+    from agility_graph.cdr import FlatCodec, flat_fields
+    from agility_graph.qos import message_class
+
+    cls = message_class(type_name)
+    codec = FlatCodec(cls)
+    types = dict(flat_fields(cls))
+    for n_chars in (0, 1, 3, 6):
+        values = [(k + 0.25 if types[n] in ("double", "float") else
+                   (k % 2 == 1 if types[n] == "boolean" else k))
+                  for k, n in enumerate(codec.names)]
+        strings = tuple("x" * (n_chars + k) for k in range(len(codec.string_names)))
+        raw = codec.pack(values, strings)
+        msg = deserialize_message(raw, cls)
+        for n, v in zip(codec.names, values, strict=True):
+            got = msg
+            for part in n.split("."):
+                got = getattr(got, part)
+            assert got == v, n
+        ref = serialize_message(msg)
+        assert len(ref) == len(raw)
+        assert codec.unpack(ref) == (tuple(values), strings)
+        if strings:
+            assert codec.fixed(strings)(*values) == raw
+
+
+def test_flat_codec_refuses_what_it_cannot_lay_out():
+    from agility_graph.cdr import FlatCodec
+    from agility_msgs.msg import AircraftState
+    from nav_msgs.msg import Path
+
+    with pytest.raises(TypeError, match="poses"):
+        FlatCodec(Path)
+    codec = FlatCodec(AircraftState)
+    raw = codec.fixed(("ned",))(*range(len(codec.names)))
+    with pytest.raises(ValueError, match="too short"):
+        codec.unpack(raw[:100])
+    with pytest.raises(ValueError, match="little-endian"):
+        codec.unpack(b"\x00\x00" + raw[2:])
 
 
 def test_metric_round_trip_is_exact():

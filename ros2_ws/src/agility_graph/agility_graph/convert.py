@@ -2,13 +2,16 @@
 messages (exact, SI).
 
 Every float travels as float64 and the flags as uint32, so a state rebuilt from a message
-equals the core's to the bit, and the graph reproduces the headless run exactly.
+equals the core's to the bit, and the graph reproduces the headless run exactly. The
+lockstep loop's messages (state, command, /clock, pose) are made and read as CDR bytes
+(:mod:`agility_graph.cdr`); the ``*_msg`` functions give the same messages as objects.
 """
 
 from __future__ import annotations
 
 import math
 from collections.abc import Iterable, Mapping, Sequence
+from typing import NamedTuple
 
 import numpy as np
 from agility_metrics.maneuver_metrics import MetricResult, metrics_to_json
@@ -17,6 +20,11 @@ from agility_sim.maneuvers.runner import Event
 from agility_sim.sim import Outputs
 from agility_sim.state import Commands
 from builtin_interfaces.msg import Time
+from geometry_msgs.msg import PoseStamped
+from rclpy.serialization import deserialize_message
+from rosgraph_msgs.msg import Clock
+
+from agility_graph.cdr import FlatCodec
 
 #: Outputs fields that are float64 (all but the flags).
 FLOAT_FIELDS = tuple(f for f in Outputs._fields if f != "flags")
@@ -39,25 +47,54 @@ def time_to_ns(t: Time) -> int:
     return int(t.sec) * 1_000_000_000 + int(t.nanosec)
 
 
-# ---- state -----------------------------------------------------------------------------
-def state_msg(out: Outputs, maneuver_index: int, step: int, stamp_ns: int,
-              msg: AircraftState | None = None) -> AircraftState:
-    """An AircraftState from the outputs of one (scalar) state."""
-    m = msg if msg is not None else AircraftState()
-    m.header.stamp = ns_to_time(stamp_ns)
-    m.header.frame_id = "ned"
-    m.maneuver_index = int(maneuver_index)
-    m.step = int(step)
-    for f in FLOAT_FIELDS:
-        setattr(m, f, float(getattr(out, f)))
-    m.flags = int(out.flags)
-    return m
+# ---- state ---------------------------------------------------------------------------
+# The lockstep loop's messages travel as CDR bytes packed and unpacked here (agility_graph.cdr:
+# one struct call instead of rclpy's field-by-field conversion of a message object).
+_STATE = FlatCodec(AircraftState)
+_COMMAND = FlatCodec(PilotCommand)
+_CLOCK = FlatCodec(Clock)
+_POSE = FlatCodec(PoseStamped)
+_STAMP = ("header.stamp.sec", "header.stamp.nanosec")
+if _STATE.names != (*_STAMP, "maneuver_index", "step", *Outputs._fields):
+    raise ImportError("AircraftState's fields are not the stamp, maneuver_index, step and "
+                      "the Outputs fields in order (agility_sim.channels)")
+_COMMAND_VALUES = (*_STAMP, "maneuver_index", "step", *Commands._fields)
+if _COMMAND.names != _COMMAND_VALUES:
+    raise ImportError("PilotCommand's fields are not the stamp, maneuver_index, step and the "
+                      "Commands fields in order")
+_state_bytes = _STATE.fixed(("ned",))
+_clock_bytes = _CLOCK.fixed()
+_pose_bytes = _POSE.fixed(("map",))
+_command_bytes = _COMMAND.fixed(("",))
 
 
-def outputs_from_msg(m) -> Outputs:
-    """The Outputs of an AircraftState (rclpy message or any object with the same fields)."""
-    vals = {f: np.float64(getattr(m, f)) for f in FLOAT_FIELDS}
-    return Outputs(flags=np.uint32(m.flags), **vals)
+class StateIn(NamedTuple):
+    """An AircraftState as the pilot takes it: its outputs packed as the compiled pilot
+    reads them, (28, 1) in Outputs order (agility_sim.maneuvers.runner.pack_outputs)."""
+
+    maneuver_index: int
+    step: int
+    stamp_ns: int
+    outputs: np.ndarray
+
+
+def state_bytes(out: Outputs, maneuver_index: int, step: int, stamp_ns: int) -> bytes:
+    """The AircraftState (CDR) of the outputs of one (scalar) state; frame "ned"."""
+    sec, nsec = divmod(int(stamp_ns), 1_000_000_000)
+    return _state_bytes(sec, nsec, int(maneuver_index), int(step), *out[:-1], int(out.flags))
+
+
+def state_from_bytes(raw: bytes) -> StateIn:
+    """The pilot's view of an AircraftState (CDR), exact (float64, flags as float)."""
+    v, _ = _STATE.unpack(raw)
+    return StateIn(v[2], v[3], v[0] * 1_000_000_000 + v[1],
+                   np.array(v[4:], dtype=np.float64).reshape(len(Outputs._fields), 1))
+
+
+def state_msg(out: Outputs, maneuver_index: int, step: int, stamp_ns: int) -> AircraftState:
+    """An AircraftState message object (for tools and tests; the nodes send the bytes)."""
+    return deserialize_message(state_bytes(out, maneuver_index, step, stamp_ns),
+                               AircraftState)
 
 
 def history_from_msgs(msgs: Sequence) -> dict[str, np.ndarray]:
@@ -68,34 +105,87 @@ def history_from_msgs(msgs: Sequence) -> dict[str, np.ndarray]:
     return {f: hist[f] for f in Outputs._fields}
 
 
+def clock_bytes(stamp_ns: int) -> bytes:
+    """A rosgraph_msgs/Clock (CDR) at ``stamp_ns``."""
+    return _clock_bytes(*divmod(int(stamp_ns), 1_000_000_000))
+
+
+def pose_values(out: Outputs) -> tuple[float, ...]:
+    """The aircraft pose in the ENU "map" frame (x east, y north, z up) and its attitude
+    quaternion (x, y, z, w) from heading, pitch and bank (bank about the velocity vector
+    used as body roll)."""
+    yaw = math.pi / 2.0 - float(out.heading_rad)
+    pitch = -float(out.pitch_angle_rad)  # FLU: a positive y-rotation is nose down
+    roll = float(out.bank_angle_rad)
+    cy, sy = math.cos(yaw / 2), math.sin(yaw / 2)
+    cp, sp = math.cos(pitch / 2), math.sin(pitch / 2)
+    cr, sr = math.cos(roll / 2), math.sin(roll / 2)
+    return (float(out.east_m), float(out.north_m), float(out.altitude_m),
+            sr * cp * cy - cr * sp * sy, cr * sp * cy + sr * cp * sy,
+            cr * cp * sy - sr * sp * cy, cr * cp * cy + sr * sp * sy)
+
+
+def pose_bytes(out: Outputs, stamp_ns: int) -> bytes:
+    """A geometry_msgs/PoseStamped (CDR) of the outputs (frame "map", see pose_values)."""
+    return _pose_bytes(*divmod(int(stamp_ns), 1_000_000_000), *pose_values(out))
+
+
+def pose_msg(out: Outputs, stamp_ns: int) -> PoseStamped:
+    """The same PoseStamped as a message object (the path's poses)."""
+    p = PoseStamped()
+    p.header.stamp = ns_to_time(stamp_ns)
+    p.header.frame_id = "map"
+    pos, q = p.pose.position, p.pose.orientation
+    pos.x, pos.y, pos.z, q.x, q.y, q.z, q.w = pose_values(out)
+    return p
+
+
 # ---- commands --------------------------------------------------------------------------
+def command_bytes(cmd: Commands, maneuver_index: int, step: int, stamp_ns: int) -> bytes:
+    """The PilotCommand (CDR) of the core's (scalar) commands."""
+    sec, nsec = divmod(int(stamp_ns), 1_000_000_000)
+    return _command_bytes(sec, nsec, int(maneuver_index), int(step),
+                          int(cmd.roll_mode), float(cmd.roll_value), int(cmd.normal_mode),
+                          float(cmd.normal_value), int(cmd.power_mode),
+                          float(cmd.power_value), float(cmd.speedbrake))
+
+
 def command_msg(cmd: Commands, maneuver_index: int, step: int, stamp_ns: int) -> PilotCommand:
-    """A PilotCommand from the core's (scalar) commands."""
-    m = PilotCommand()
-    m.header.stamp = ns_to_time(stamp_ns)
-    m.maneuver_index = int(maneuver_index)
-    m.step = int(step)
-    m.roll_mode = int(cmd.roll_mode)
-    m.roll_value = float(cmd.roll_value)
-    m.normal_mode = int(cmd.normal_mode)
-    m.normal_value = float(cmd.normal_value)
-    m.power_mode = int(cmd.power_mode)
-    m.power_value = float(cmd.power_value)
-    m.speedbrake = float(cmd.speedbrake)
-    return m
+    """A PilotCommand message object (for tools and tests; the nodes send the bytes)."""
+    return deserialize_message(command_bytes(cmd, maneuver_index, step, stamp_ns),
+                               PilotCommand)
 
 
-def commands_from_msg(m: PilotCommand) -> tuple[Commands, list[str]]:
-    """The core's commands from a PilotCommand, and what is malformed in it.
+class CommandIn(NamedTuple):
+    """A PilotCommand as flight_dynamics takes it."""
+
+    maneuver_index: int
+    step: int
+    commands: Commands
+    problems: list[str]  #: what is malformed in it (see checked_commands)
+
+
+def command_from_bytes(raw: bytes) -> CommandIn:
+    """A PilotCommand (CDR) as the core's commands, checked (see checked_commands)."""
+    v, _ = _COMMAND.unpack(raw)
+    cmd, problems = checked_commands(*v[4:])
+    return CommandIn(v[2], v[3], cmd, problems)
+
+
+def checked_commands(roll_mode, roll_value, normal_mode, normal_value, power_mode,
+                     power_value, speedbrake) -> tuple[Commands, list[str]]:
+    """The core's commands from a PilotCommand's fields, and what is malformed in them.
 
     An unknown mode makes that axis's value NaN, so the core replaces it by the hold command
     and raises FLAG_COMMAND_REJECTED, as it does for a NaN value. Out-of-range values are
     clamped (and flagged) by the core; they are reported here for the log line.
     """
     problems: list[str] = []
-    fields: dict[str, np.ndarray] = {}
-    for axis in ("roll", "normal", "power"):
-        mode, value = int(getattr(m, axis + "_mode")), float(getattr(m, axis + "_value"))
+    fields: dict[str, np.generic] = {}
+    for axis, mode, value in (("roll", roll_mode, roll_value),
+                              ("normal", normal_mode, normal_value),
+                              ("power", power_mode, power_value)):
+        mode, value = int(mode), float(value)
         if mode not in COMMAND_MODES[axis + "_mode"]:
             problems.append(f"{axis}_mode={mode} (allowed 0 or 1)")
             mode, value = 0, math.nan
@@ -103,13 +193,13 @@ def commands_from_msg(m: PilotCommand) -> tuple[Commands, list[str]]:
             problems.append(f"{axis}_value={value}")
         elif axis == "power" and mode == 0 and not 0.0 <= value <= 1.0:
             problems.append(f"power_value={value} (allowed 0..1)")
-        # 0-d arrays, as the pilot's (make_commands): the core's scalar path, bit for bit
-        fields[axis + "_mode"] = np.array(mode, dtype=np.int64)
-        fields[axis + "_value"] = np.array(value, dtype=np.float64)
-    sb = float(m.speedbrake)
+        # numpy scalars, as one aircraft's state fields: the core packs them as float64
+        fields[axis + "_mode"] = np.int64(mode)
+        fields[axis + "_value"] = np.float64(value)
+    sb = float(speedbrake)
     if not (math.isfinite(sb) and 0.0 <= sb <= 1.0):
         problems.append(f"speedbrake={sb} (allowed 0..1)")
-    fields["speedbrake"] = np.array(sb, dtype=np.float64)
+    fields["speedbrake"] = np.float64(sb)
     return Commands(**fields), problems
 
 

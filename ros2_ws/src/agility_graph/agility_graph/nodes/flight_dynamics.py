@@ -16,26 +16,28 @@ step), path_pose_period_s, path_period_s, software_version, and the handshake pa
 from __future__ import annotations
 
 import json
-import math
 import time
 
 import numpy as np
-from agility_msgs.msg import AircraftState, ManeuverEvent, PilotCommand
+from agility_msgs.msg import ManeuverEvent
 from agility_sim.aircraft import load_aircraft
 from agility_sim.card import CardEntry, decode_entry, encode_entry, run_info
 from agility_sim.events import is_closing
 from agility_sim.maneuvers.runner import setup
 from agility_sim.state import FLAG_COMMAND_REJECTED
-from geometry_msgs.msg import PoseStamped
 from nav_msgs.msg import Path
-from rosgraph_msgs.msg import Clock
 from std_msgs.msg import String
 
 from agility_graph.convert import (
-    commands_from_msg,
+    CommandIn,
+    checked_commands,
+    clock_bytes,
+    command_from_bytes,
     ns_to_time,
+    pose_bytes,
+    pose_msg,
     seconds_to_ns,
-    state_msg,
+    state_bytes,
 )
 from agility_graph.graph_node import GraphNode, run_node
 from agility_graph.qos import CLOCK, COMMAND, EVENT, PATH, POSE, RUN_INFO, STATE
@@ -43,30 +45,6 @@ from agility_graph.qos import CLOCK, COMMAND, EVENT, PATH, POSE, RUN_INFO, STATE
 MODES = ("lockstep", "realtime")
 SLEEP_WINDOW_S = 0.002  #: realtime: the last part of a period is slept, not spun
 DEFAULT_CARD = [encode_entry(CardEntry("combat_cycle"))]
-
-
-def pose_of(out, stamp_ns: int, msg: PoseStamped | None = None) -> PoseStamped:
-    """The aircraft pose in the ENU "map" frame (x east, y north, z up), attitude from
-    heading, pitch and bank (bank about the velocity vector used as body roll); written
-    into ``msg`` if given."""
-    p = msg if msg is not None else PoseStamped()
-    p.header.stamp = ns_to_time(stamp_ns)
-    p.header.frame_id = "map"
-    p.pose.position.x = float(out.east_m)
-    p.pose.position.y = float(out.north_m)
-    p.pose.position.z = float(out.altitude_m)
-    yaw = math.pi / 2.0 - float(out.heading_rad)
-    pitch = -float(out.pitch_angle_rad)  # FLU: a positive y-rotation is nose down
-    roll = float(out.bank_angle_rad)
-    cy, sy = math.cos(yaw / 2), math.sin(yaw / 2)
-    cp, sp = math.cos(pitch / 2), math.sin(pitch / 2)
-    cr, sr = math.cos(roll / 2), math.sin(roll / 2)
-    q = p.pose.orientation
-    q.w = cr * cp * cy + sr * sp * sy
-    q.x = sr * cp * cy - cr * sp * sy
-    q.y = cr * sp * cy + sr * cp * sy
-    q.z = cr * cp * sy - sr * sp * cy
-    return p
 
 
 class FlightDynamics(GraphNode):
@@ -93,12 +71,11 @@ class FlightDynamics(GraphNode):
         self.pose_pub = self.pub(POSE)
         self.path_pub = self.pub(PATH)
         self.info_pub = self.pub(RUN_INFO)
-        self.sub(COMMAND, self.on_command)
+        self.sub(COMMAND, self.on_command, raw=True)  # CDR bytes, unpacked in one call
         self.sub(EVENT, self.on_event)
-        self.state_out, self.clock_out, self.pose_out = AircraftState(), Clock(), PoseStamped()
         # load the kernels before ready, not at the first maneuver's start
         sim, state = setup(self.maneuvers[0], self.aircraft, self.dt_s)
-        sim.outputs(sim.step(state, commands_from_msg(PilotCommand())[0]))
+        sim.outputs(sim.step(state, sim.hold_commands(state)))
         info = run_info(self.aircraft, self.card, self.dt_s, self.mode, version)
         self.info_pub.publish(String(data=json.dumps(info, sort_keys=True)))
 
@@ -115,7 +92,7 @@ class FlightDynamics(GraphNode):
         self.next_path_pub_s = 0.0
         self.next_clock_s = 0.0
         self.next_pose_s = 0.0
-        self.latest_cmd: PilotCommand | None = None
+        self.latest_cmd: CommandIn | None = None
         self.deadline = 0.0
         self.last_step_time: float | None = None
         self.periods: list[float] = []  # realtime: wall-clock step periods [s]
@@ -173,7 +150,9 @@ class FlightDynamics(GraphNode):
                 self.maybe_start()
 
     # -- stepping ------------------------------------------------------------------------
-    def on_command(self, msg: PilotCommand) -> None:
+    def on_command(self, raw: bytes) -> None:
+        """A PilotCommand, as CDR bytes (agility_graph.convert.command_from_bytes)."""
+        msg = command_from_bytes(raw)
         if not self.active or msg.maneuver_index != self.index:
             return
         if self.mode == "realtime":
@@ -185,15 +164,14 @@ class FlightDynamics(GraphNode):
             return
         self.advance(msg)
 
-    def advance(self, msg: PilotCommand) -> None:
+    def advance(self, msg: CommandIn) -> None:
         """Step the core once under ``msg`` and publish the new state."""
-        cmd, problems = commands_from_msg(msg)
-        state = self.sim.step(self.state, cmd)
-        if problems or (int(state.flags) & FLAG_COMMAND_REJECTED):
+        state = self.sim.step(self.state, msg.commands)
+        if msg.problems or (int(state.flags) & FLAG_COMMAND_REJECTED):
             self.rejected += 1
             self.get_logger().warning(
                 f"step {self.step}: malformed command clamped/rejected "
-                f"({'; '.join(problems) or 'out of range'}); FLAG_COMMAND_REJECTED set")
+                f"({'; '.join(msg.problems) or 'out of range'}); FLAG_COMMAND_REJECTED set")
         self.state = state
         # the message's step counts the states published: when a limit ends the run the
         # core does not take the step (same time, end flags) but this is a new state
@@ -201,23 +179,22 @@ class FlightDynamics(GraphNode):
         self.publish_state()
 
     def publish_state(self) -> None:
-        """Publish the state (the lockstep's critical path), then /clock, pose and path.
-        The messages of every step are written into the same objects (publish copies)."""
+        """Publish the state (the lockstep's critical path), then /clock, pose and path,
+        each as CDR bytes (agility_graph.convert)."""
         out = self.sim.outputs(self.state)
         t_s = float(out.time_s)
         stamp = self.offset_ns + seconds_to_ns(t_s)
         self.end_stamp_ns = stamp
-        self.state_pub.publish(state_msg(out, self.index, self.step, stamp, self.state_out))
+        self.state_pub.publish(state_bytes(out, self.index, self.step, stamp))
         self.published += 1
         if t_s >= self.next_clock_s - 1e-9:
-            self.clock_out.clock = ns_to_time(stamp)
-            self.clock_pub.publish(self.clock_out)
+            self.clock_pub.publish(clock_bytes(stamp))
             self.next_clock_s = t_s + self.clock_period_s
         if t_s >= self.next_pose_s - 1e-9:
-            self.pose_pub.publish(pose_of(out, stamp, self.pose_out))
+            self.pose_pub.publish(pose_bytes(out, stamp))
             self.next_pose_s = t_s + self.pose_period_s
         if t_s >= self.next_path_pose_s - 1e-9:
-            self.path.poses.append(pose_of(out, stamp))
+            self.path.poses.append(pose_msg(out, stamp))
             self.next_path_pose_s += self.path_pose_period_s
         self.path.header.stamp = ns_to_time(stamp)
         if t_s >= self.next_path_pub_s - 1e-9:
@@ -254,13 +231,11 @@ class FlightDynamics(GraphNode):
         cmd = self.latest_cmd
         if cmd is None or cmd.step != self.step:
             self.late += 1
-        if cmd is None:
-            cmd = PilotCommand()
+        if cmd is None:  # no command yet: hold the present inputs
             hold = self.sim.hold_commands(self.state)
-            cmd.roll_value = float(hold.roll_value)
-            cmd.normal_value = float(hold.normal_value)
-            cmd.power_value = float(hold.power_value)
-            cmd.speedbrake = float(hold.speedbrake)
+            commands, problems = checked_commands(0, hold.roll_value, 0, hold.normal_value, 0,
+                                                  hold.power_value, hold.speedbrake)
+            cmd = CommandIn(self.index, self.step, commands, problems)
         self.advance(cmd)
 
     def report(self) -> None:

@@ -11,18 +11,18 @@ Parameters: maneuvers (card entries, JSON), dt_s, and the handshake parameters.
 
 from __future__ import annotations
 
-from agility_msgs.msg import AircraftState
 from agility_sim.card import decode_entry
 from agility_sim.events import EventKind, is_closing
+from agility_sim.maneuvers.pilot import O_T
 from agility_sim.maneuvers.runner import Event, ManeuverRunner
+from agility_sim.sim import outputs_of
 from agility_sim.warmup import warm_pilot
 
 from agility_graph.convert import (
-    command_msg,
+    command_bytes,
     event_msg,
-    outputs_from_msg,
     seconds_to_ns,
-    time_to_ns,
+    state_from_bytes,
 )
 from agility_graph.graph_node import GraphNode, run_node
 from agility_graph.nodes.flight_dynamics import DEFAULT_CARD
@@ -39,7 +39,7 @@ class ManeuverScript(GraphNode):
         self.dt_s = float(self.param("dt_s", 0.01))
         self.cmd_pub = self.pub(COMMAND)
         self.event_pub = self.pub(EVENT)
-        self.sub(STATE, self.on_state)
+        self.sub(STATE, self.on_state, raw=True)  # CDR bytes, unpacked in one call
         self.index = -1
         self.runner: ManeuverRunner | None = None
         self.done = True
@@ -50,10 +50,12 @@ class ManeuverScript(GraphNode):
         for e in events:
             self.event_pub.publish(event_msg(e, self.index, offset_ns + seconds_to_ns(e.time_s)))
 
-    def on_state(self, msg: AircraftState) -> None:
-        i, k = int(msg.maneuver_index), int(msg.step)
-        offset_ns = time_to_ns(msg.header.stamp) - seconds_to_ns(msg.time_s)
-        out = outputs_from_msg(msg)
+    def on_state(self, raw: bytes) -> None:
+        """One AircraftState, as CDR bytes (agility_graph.convert.state_from_bytes)."""
+        msg = state_from_bytes(raw)
+        i, k, o = msg.maneuver_index, msg.step, msg.outputs
+        time_s = float(o[O_T, 0])
+        offset_ns = msg.stamp_ns - seconds_to_ns(time_s)
         if i != self.index:
             if i >= len(self.maneuvers):
                 self.get_logger().error(f"state for maneuver {i}: the card has "
@@ -64,11 +66,11 @@ class ManeuverScript(GraphNode):
             self.runner = ManeuverRunner(man, self.dt_s)
             self.last_step = -1
             self.done = False
-            start = self.runner.start(out)
+            start = self.runner.start(outputs_of(o, ()))
             if k != 0:  # joined mid-maneuver (restarted): the pilot cannot resume it
                 self.get_logger().error(f"maneuver {i} is at step {k}: aborting it")
                 self.done = True
-                self.publish_events([Event(k, float(msg.time_s), 0, man.name,
+                self.publish_events([Event(k, time_s, 0, man.name,
                                            man.segments[0].name, int(EventKind.ABORT),
                                            "maneuver script restarted mid-maneuver")],
                                     offset_ns)
@@ -77,11 +79,11 @@ class ManeuverScript(GraphNode):
         if self.done or k <= self.last_step:
             return
         self.last_step = k
-        cmd, events = self.runner.update(out)
+        cmd, events = self.runner.update(o)
         if bool(self.runner.done):
             self.done = True
         else:  # the command first: it is on the lockstep's critical path
-            self.cmd_pub.publish(command_msg(cmd, i, k, time_to_ns(msg.header.stamp)))
+            self.cmd_pub.publish(command_bytes(cmd, i, k, msg.stamp_ns))
         self.publish_events(events, offset_ns)
         if self.done:
             ends = [e for e in events if is_closing(e)]

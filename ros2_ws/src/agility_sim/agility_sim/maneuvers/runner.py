@@ -33,8 +33,15 @@ class Event(NamedTuple):
     reason: str
 
 
-def pack_outputs(out: Outputs) -> np.ndarray:
-    """Outputs as one (28, N) float array, the compiled pilot's input."""
+def pack_outputs(out: Outputs | np.ndarray) -> np.ndarray:
+    """Outputs as one (28, N) float array, the compiled pilot's input (such an array, C
+    contiguous float64, is returned as it is)."""
+    if isinstance(out, np.ndarray):
+        if out.ndim == 2 and out.shape[0] == N_OUTPUTS and out.dtype == np.float64 \
+                and out.flags.c_contiguous:
+            return out
+        raise ValueError(f"packed outputs: a C-contiguous float64 array of shape "
+                         f"({N_OUTPUTS}, N), got {out.dtype} {out.shape}")
     n = int(np.size(out.time_s))
     try:
         packed = np.array(out, dtype=float)
@@ -96,8 +103,9 @@ class ManeuverRunner:
                       self.maneuver.name, first, int(EventKind.START), "maneuver started")
                 for i in range(n)]
 
-    def update(self, out: Outputs) -> tuple[Commands, list[Event]]:
-        """Check triggers at ``out``, move on segments, and return the next commands."""
+    def update(self, out: Outputs | np.ndarray) -> tuple[Commands, list[Event]]:
+        """Check triggers at ``out`` (Outputs, or packed as by :func:`pack_outputs`), move
+        on segments, and return the next commands."""
         o = pack_outputs(out)
         n = o.shape[1]
         st = self._state
