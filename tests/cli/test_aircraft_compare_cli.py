@@ -26,10 +26,9 @@ def test_aircraft_list_names_bundled_and_importable():
     rc, out, _ = _main(["aircraft", "list"])
     assert rc == 0
     lines = {ln.split()[0]: ln for ln in out.splitlines()}
-    for name in ("f99a", "f16", "f15", "t38"):
+    for name in ("f99a", "f16", "f15", "t38", "f4n", "a4"):
         assert "bundled" in lines[name]
-    assert "importable" in lines["F4N"] and "importable" in lines["A4"]
-    assert "T38" not in lines  # bundled as t38
+    assert "T38" not in lines and "F4N" not in lines  # bundled as t38, f4n
 
 
 @pytest.mark.parametrize("args, needle", [
@@ -44,6 +43,18 @@ def test_bad_input_is_one_line_exit_2(args, needle):
     rc, out, err = _main(args)
     assert rc == 2 and out == ""
     assert len(err.strip().splitlines()) == 1 and needle in err
+
+
+def test_a_model_jsbsim_cannot_load_is_one_line_exit_2(tmp_path):
+    """An aircraft directory whose XML JSBSim refuses: the import ends with one line naming
+    the model and why, exit 2, and writes nothing."""
+    bad = tmp_path / "broken"
+    bad.mkdir()
+    (bad / "broken.xml").write_text("<fdm_config name='broken'><nonsense/></fdm_config>\n")
+    out_file = tmp_path / "x.yaml"
+    rc, out, err = _main(["aircraft", "import-jsbsim", str(bad), "--out", str(out_file)])
+    assert rc == 2 and out == "" and not out_file.exists()
+    assert len(err.strip().splitlines()) == 1 and "'broken'" in err
 
 
 def test_compare_overlays_and_tabulates(tmp_path):

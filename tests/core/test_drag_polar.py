@@ -48,7 +48,7 @@ def test_polar_out_of_range_is_one_line():
         parse_aircraft(bad, "bad.yaml")
 
 
-@pytest.mark.parametrize("name", ["f16", "f15", "t38"])
+@pytest.mark.parametrize("name", ["f16", "f15", "t38", "f4n", "a4"])
 def test_bundled_jsbsim_aircraft_load_and_have_provenance(name):
     path = BUNDLED_DIR / f"{name}.yaml"
     if not path.exists():

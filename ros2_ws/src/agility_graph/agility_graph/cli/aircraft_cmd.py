@@ -14,18 +14,20 @@ def register(sub) -> None:
     p = sub.add_parser("aircraft", help="list aircraft; import JSBSim models as aircraft files",
                        description="Aircraft files: the bundled ones (--aircraft NAME) and the "
                                    "JSBSim models that can be imported as point-mass files by "
-                                   "trimming and flying JSBSim itself.")
+                                   "solving and flying JSBSim itself.")
     s = p.add_subparsers(dest="aircraft_command", metavar="ACTION")
     lp = s.add_parser("list", help="bundled aircraft and importable JSBSim models",
                       description="List the bundled aircraft files and the JSBSim models of "
                                   "the installed jsbsim wheel that import-jsbsim accepts.")
     lp.set_defaults(func=run_list)
-    ip = s.add_parser("import-jsbsim", help="trim and fly a JSBSim model into an aircraft file",
-                      description="Trim JSBSim over Mach x altitude x load factor, run its "
-                                  "engines over Mach x altitude at idle, MIL and maximum power, "
-                                  "fly step inputs for its limits, and write the point-mass "
-                                  "aircraft file with its provenance (JSBSim version, grid, "
-                                  "residuals, every condition that did not trim).")
+    ip = s.add_parser("import-jsbsim", help="solve and fly a JSBSim model into an aircraft file",
+                      description="Solve JSBSim's steady pull-ups over Mach x altitude x load "
+                                  "factor to each condition's lift limit, run its engines over "
+                                  "Mach x altitude at idle, MIL and maximum power (afterburner "
+                                  "where the model has one), fly step inputs for its limits, "
+                                  "and write the point-mass aircraft file with its provenance "
+                                  "(JSBSim version, grid, residuals, how each lift limit was "
+                                  "found, every condition without a steady pull-up).")
     ip.add_argument("model", help="JSBSim model name (f16, f15, t38, F4N, A4, ...) or a path "
                                   "to a JSBSim aircraft directory or XML file")
     ip.add_argument("--out", required=True, metavar="FILE", help="aircraft YAML to write")
@@ -33,11 +35,12 @@ def register(sub) -> None:
     ip.set_defaults(func=run_import)
     vp = s.add_parser("validate-jsbsim",
                       help="compare an imported aircraft with the JSBSim model it came from",
-                      description="Trim the JSBSim model an aircraft file was imported from "
+                      description="Solve the JSBSim model an aircraft file was imported from "
                                   "and compare its sustained and instantaneous turns, P_s at "
                                   "1 g and at half the sustained load factor, 1-g acceleration "
                                   "and maximum level Mach with the file's point-mass values.")
-    vp.add_argument("aircraft", help="bundled aircraft (f16, f15, t38) or an imported YAML file")
+    vp.add_argument("aircraft", help="bundled aircraft (f16, f15, t38, f4n, a4) or an imported "
+                                     "YAML file")
     vp.add_argument("--mach", type=float, nargs="+", default=[0.4, 0.6, 0.8, 0.9],
                     metavar="M", help="Mach numbers (default 0.4 0.6 0.8 0.9)")
     vp.add_argument("--alt-ft", type=float, nargs="+", default=[10000.0, 20000.0],
@@ -77,9 +80,9 @@ def run_import(args) -> int:
     mapping, summary = import_model(args.model, say)
     path = write_aircraft(mapping, args.out)
     sys.stdout.write(f"{path}: {summary['model']} imported in {summary['seconds']:.1f} s; "
-                     f"trim grid {summary['trims_tried']} trims tried, "
-                     f"{summary['trims_accepted']} accepted, {summary['not_trimmed']} "
-                     f"conditions did not trim (listed in the file); {summary['thrust_points']} "
+                     f"grid {summary['trims_tried']} pull-ups tried, "
+                     f"{summary['trims_accepted']} solved, {summary['not_trimmed']} "
+                     f"conditions without one (listed in the file); {summary['thrust_points']} "
                      f"engine points; {summary['machs']} Mach numbers fitted\n")
     return 0
 

@@ -18,7 +18,7 @@ def register(sub) -> None:
                                    "(compare.png, numbers in compare.csv), and a table of the "
                                    "point metrics side by side (compare_table.md/.csv).")
     p.add_argument("aircraft", nargs="+", metavar="AIRCRAFT",
-                   help="bundled aircraft names (f99a, f16, f15, t38) or YAML paths")
+                   help="bundled aircraft names (f99a, f16, f15, t38, f4n, a4) or YAML paths")
     p.add_argument("--out", required=True, metavar="DIR", help="output directory")
     p.add_argument("--alt-ft", type=float, default=10000.0,
                    help="altitude of the charts [ft] (default 10000)")

@@ -11,8 +11,9 @@ from agility_graph.cli.common import OneLineParser, fail, flush_stdout, run_guar
 
 DESCRIPTION = """agility: a workbench for fighter-aircraft agility metrics (Fox, AFIT 1991).
 
-Fly the thesis's maneuvers on a 3-DOF point-mass model (the F-99A, or JSBSim's F-16, F-15
-and T-38 imported by trimming JSBSim), through a ROS 2 node graph or headless; compute
+Fly the thesis's maneuvers on a 3-DOF point-mass model (the F-99A, or JSBSim's F-16, F-15,
+T-38, F-4N and A-4 imported by solving and flying JSBSim), through a ROS 2 node graph or
+headless; compute
 Herbst, Eidetics, Kalviste, Dorn, McAtee and energy-maneuverability metrics live and
 offline; record runs to MCAP bags and reduce them; run the thesis's study or design-space
 sweeps on Dask."""

@@ -1,9 +1,10 @@
 """Limits measured by flying JSBSim (its flight control system on): step inputs from a
-trimmed 1-g state, as a pilot would fly them.
+level 1-g state at maximum power (:meth:`Model.pullup`), as a pilot would fly them.
 
-* pitch: full aft stick at M 0.9, 10,000 ft, maximum power, 3 s: the load factor where
-  an FCS g-limiter holds it (n_max) and the steepest 0.25-s rise of the load factor
-  (g-onset); at M 0.4, 20,000 ft, the angle of attack an FCS alpha limiter holds.
+* pitch: full aft stick at M 0.9, 10,000 ft, 3 s: the load factor where an FCS g-limiter
+  holds it (n_max) and the steepest 0.25-s rise of the load factor (g-onset); at M 0.4,
+  20,000 ft, the angle of attack an FCS alpha limiter holds. Where the model has such a
+  limiter, :func:`alpha_held` flies the same step at every condition of the survey.
 * roll: full lateral stick at 1 g, 10,000 ft, 2.5 s: the largest roll rate, and the time
   to 90 deg of bank plus the time to reach 63 % of that rate (stopping as it started).
 * engines: idle to maximum power at M 0.6, 10,000 ft: the time to 99 % of maximum N2.
@@ -17,7 +18,6 @@ from __future__ import annotations
 
 import math
 
-import jsbsim
 import numpy as np
 
 from agility_metrics.jsbsim_import.fdm import Model, quiet
@@ -28,16 +28,21 @@ PUBLISHED_LIMITS = {"f15": (7.33, -3.0), "T38": (7.33, -2.93), "F4N": (7.5, -3.0
                     "A4": (7.0, -3.0), "f16": (9.0, -3.0)}
 ROLL_MACH = (0.4, 0.6, 0.8, 0.9)
 DT = 1.0 / 120.0
+#: A step whose peak load factor reaches this fraction of the g-limiter's n_max is
+#: g-limited (the FCS held the load factor, not the angle of attack).
+G_LIMITED_FRACTION = 0.98
+#: The time window of a full-aft-stick step [s] over which the angle of attack an FCS holds
+#: is read (its median): after the pitch-up, before the speed has bled far.
+ALPHA_WINDOW_S = (1.5, 3.0)
 
 
-def _trim_level(model: Model, mach: float, alt_ft: float) -> bool:
-    model.start(mach, alt_ft, fcs=True)
-    with quiet():
-        try:
-            model.fdm["simulation/do_simple_trim"] = 1
-        except jsbsim.BaseError:
-            model._load()
-            return False
+def _level(model: Model, mach: float, alt_ft: float, n: float = 1.0) -> bool:
+    """The level state (1 g unless ``n``) at maximum power to fly from, FCS on; False if
+    none."""
+    model.reload()
+    if model.pullup(mach, alt_ft, n=n) is None:
+        return False
+    model.begin_flight(fcs=True)
     return True
 
 
@@ -53,19 +58,35 @@ def _fly(model: Model, seconds: float, props: list[str]) -> np.ndarray:
     return np.asarray(out)
 
 
-def pitch_step(model: Model, mach: float, alt_ft: float, seconds: float = 3.0):
+def pitch_step(model: Model, mach: float, alt_ft: float, seconds: float = 3.0,
+               n_start: float = 1.0):
     """(time, normal load factor, alpha [deg]) of a full-aft-stick step, or None."""
-    if not _trim_level(model, mach, alt_ft):
+    if not _level(model, mach, alt_ft, n_start):
         return None
-    model.set_throttle(1.0)
     model.fdm["fcs/elevator-cmd-norm"] = -1.0
     d = _fly(model, seconds, ["accelerations/Nz", "aero/alpha-deg"])
     t = DT * np.arange(1, len(d) + 1)
     return t, d[:, 0], d[:, 1]
 
 
+def alpha_held(model: Model, mach: float, alt_ft: float, n_max: float,
+               n_start: float = 1.0, seconds: float = 3.0) -> tuple[float, bool] | None:
+    """(angle of attack [deg] an FCS holds at full aft stick: the median over
+    ALPHA_WINDOW_S of the step; whether the step was g-limited: its load factor reached
+    G_LIMITED_FRACTION of ``n_max`` after the first 0.25 s), or None where there is no
+    level state to fly from (at ``n_start``: below 1 g where the aircraft cannot hold
+    level flight)."""
+    step = pitch_step(model, mach, alt_ft, seconds, n_start)
+    if step is None:
+        return None
+    t, n, a = step
+    window = (t >= ALPHA_WINDOW_S[0]) & (t <= ALPHA_WINDOW_S[1])
+    return float(np.median(a[window])), bool(np.max(n[t >= 0.25]) >= G_LIMITED_FRACTION
+                                              * n_max)
+
+
 def roll_step(model: Model, mach: float, alt_ft: float, seconds: float = 2.5):
-    if not _trim_level(model, mach, alt_ft):
+    if not _level(model, mach, alt_ft):
         return None
     model.fdm["fcs/aileron-cmd-norm"] = 1.0
     d = _fly(model, seconds, ["velocities/p-rad_sec", "attitude/phi-deg"])
@@ -83,7 +104,7 @@ def spool_time(model: Model) -> float:
     (JSBSim's turbine applies the thrust of the afterburner at once; the core spools)."""
     model.start(0.6, 10000.0, fcs=True)
     model.steady_thrust(0.0)
-    model.set_throttle(1.0)
+    model.set_throttle(model.max_throttle)
     top = model["propulsion/engine/MaxN2"]
     d = _fly(model, 20.0, ["propulsion/engine/n2"])[:, 0]
     hit = np.nonzero(d >= 0.99 * top)[0]
@@ -95,8 +116,8 @@ def speedbrake(model: Model) -> tuple[float, float, str]:
     cmd, pos = "fcs/speedbrake-cmd-norm", "fcs/speedbrake-pos-norm"
     if cmd not in model.props or pos not in model.props:
         return 1.0, 0.0, "model has no speed brake: increment 0"
-    if not _trim_level(model, 0.6, 20000.0):
-        return 1.0, 0.0, "no 1-g trim at M 0.6, 20,000 ft: increment 0"
+    if not _level(model, 0.6, 20000.0):
+        return 1.0, 0.0, "no level state at M 0.6, 20,000 ft: increment 0"
     f = model.fdm
     cd0 = f["forces/fwx-aero-lbs"] / (f["aero/qbar-psf"] * f["metrics/Sw-sqft"])
     f[cmd] = 1.0
@@ -107,7 +128,7 @@ def speedbrake(model: Model) -> tuple[float, float, str]:
     i = full[0]
     dcd = d[i, 1] / (d[i, 2] * f["metrics/Sw-sqft"]) - cd0
     return float(DT * (i + 1)), max(float(dcd), 0.0), \
-        "flown at M 0.6, 20,000 ft from a 1-g trim (time to full travel; drag rise then)"
+        "flown at M 0.6, 20,000 ft from level 1-g flight (time to full travel; drag rise then)"
 
 
 def measure_limits(model: Model) -> dict:
@@ -128,7 +149,7 @@ def measure_limits(model: Model) -> dict:
                                                           round(float(late.max()), 3)]}
     else:
         out["g_onset_g_s"] = 10.0
-        prov["pitch_step"] = "no 1-g trim at M 0.9, 10,000 ft: g-onset 10 g/s assumed"
+        prov["pitch_step"] = "no level state at M 0.9, 10,000 ft: g-onset 10 g/s assumed"
     if g_limited:
         out["load_factor_max"] = float(late.mean())
         out["load_factor_min"] = published[1] if published else -3.0
@@ -140,6 +161,7 @@ def measure_limits(model: Model) -> dict:
         prov["load_factor_max"] = ("no FCS g-limiter in the model: the type's published "
                                    "structural limit")
         prov["load_factor_min"] = "published limit"
+    out["fcs_limiter"] = g_limited
     lo = pitch_step(model, 0.4, 20000.0, 4.0)
     out["alpha_limit_deg"] = None
     if lo is not None and g_limited:

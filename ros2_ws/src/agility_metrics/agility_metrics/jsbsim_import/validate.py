@@ -1,17 +1,24 @@
-"""The imported point-mass model against JSBSim's own trimmed 6-DOF model, condition by
-condition.
+"""The imported point-mass model against JSBSim's own 6-DOF model, condition by condition.
 
-JSBSim's values come from its trims (the FCS pitch law bypassed, as in the import), with
-its own forces: the sustained load factor is the largest total normal load factor
-(L + T sin alpha)/W at which a wings-level pull-up trims with the throttle within
-[0, 1] (bisected); P_s = V (T_max cos(alpha) - D)/W at the trimmed state with every engine
-run to steady state at maximum power; the 1-g acceleration is g (T_max cos(alpha) - D)/W;
-the instantaneous turn's load factor the largest that trims (descending where the engines
-cannot hold it), capped at n_max; the maximum level Mach the largest Mach whose 1-g trim
-holds at maximum power. One transient is listed beside them, not a steady quantity: the
-peak load factor of a 4-s full-aft-stick step flown in JSBSim with its FCS on, against
-the point mass's available load factor. The point-mass values are the workbench's own
-(agility_metrics.point).
+JSBSim's values come from its level pull-ups (:meth:`fdm.Model.pullup`: JSBSim's forces and
+moments at the state, the FCS pitch law bypassed as in the import, maximum power), solved
+again at each condition, with its own forces; they follow the point metrics' definitions
+(agility_metrics.point):
+
+* P_s = V (T cos(alpha) - D)/W at 1 g and at half the sustained load factor, and the 1-g
+  acceleration g (T cos(alpha) - D)/W;
+* the lift limit: the largest load factor that solves (stepped, then bisected), or where
+  the model's FCS holds the angle of attack below it, the lift at the angle it holds at
+  full aft stick (flown); the instantaneous load factor is min(n_max, L/W there): the lift
+  alone, thrust's normal component left out, as the point metrics' n_i = min(n_max,
+  C_Lmax q S / W);
+* the sustained load factor: the total normal load factor (L + T_n)/W at which P_s = 0,
+  bisected within [1, the instantaneous load factor], as the point metrics' n_s;
+* the maximum level Mach: the largest Mach at which P_s at 1 g is not negative, bisected.
+
+One transient is listed beside them, not a steady quantity: the peak load factor of a 4-s
+full-aft-stick step flown in JSBSim with its FCS on, against the point mass's available
+load factor.
 """
 
 from __future__ import annotations
@@ -23,113 +30,94 @@ from agility_sim.aircraft import Aircraft
 from agility_sim.units import FT_M
 
 from agility_metrics import point
+from agility_metrics.jsbsim_import import flights, survey
 from agility_metrics.jsbsim_import.fdm import Model, TrimPoint
-from agility_metrics.jsbsim_import.flights import pitch_step
-from agility_metrics.jsbsim_import.survey import _descent_for
 
 G_FT = 32.174049
 MACHS = (0.4, 0.6, 0.8, 0.9)
 ALTS_FT = (10000.0, 20000.0)
-_BISECT = 10
+#: Bisections of the sustained load factor (on [1, n_i]) and of the maximum level Mach.
+_BISECT = 16
+MAX_MACH_RANGE = (0.6, 4.0)
 
 
-def _trim_total(model: Model, mach: float, alt_ft: float, n_total: float,
-                gamma_deg: float = 0.0) -> TrimPoint | None:
-    """A pull-up trim whose (L + T sin alpha)/W is ``n_total`` (lift target iterated)."""
-    target = n_total
-    p = None
-    for _ in range(3):
-        p = model.trim(mach, alt_ft, target, gamma_deg)
-        if p is None:
-            return None
-        target += n_total - p.normal_load_factor
-    return p
+def _limit(model: Model, mach: float, alt_ft: float, n_max: float,
+           fcs_limiter: bool) -> TrimPoint | None:
+    """The pull-up at the lift limit, found as the import finds it (survey.column)."""
+    return survey.column(model, mach, alt_ft, n_max if fcs_limiter else None)[1]
 
 
-def _ps(model: Model, p: TrimPoint) -> tuple[float, float]:
-    """(P_s [ft/s], dV/dt [ft/s^2]) at maximum power at the trimmed state ``p``."""
-    t_max = model.steady_thrust(1.0)
-    along = t_max * math.cos(math.radians(p.alpha_deg)) - p.drag_lbf
-    return p.vt_fps * along / p.weight_lbf, G_FT * along / p.weight_lbf
+def _pullup_near(model: Model, mach: float, alt_ft: float, n: float,
+                 guess: TrimPoint | None) -> TrimPoint | None:
+    """The pull-up at ``n``, or where ``n`` falls in a band without a steady pull-up (a
+    schedule of the model that jumps), the nearest one within 0.05 g."""
+    for dn in (0.0, -0.005, 0.005, -0.01, 0.01, -0.02, 0.02, -0.05, 0.05):
+        p = model.pullup(mach, alt_ft, n=n + dn, guess=guess)
+        if p is not None:
+            return p
+    return None
 
 
-def jsbsim_condition(model: Model, mach: float, alt_ft: float, n_max: float) -> dict:
+def jsbsim_condition(model: Model, mach: float, alt_ft: float, n_max: float,
+                     fcs_limiter: bool) -> dict:
     out: dict = {"mach": mach, "altitude_ft": alt_ft}
     model.reload()
-    one = model.trim(mach, alt_ft, 1.0)
+    one = model.pullup(mach, alt_ft, n=1.0)
     if one is None:
         return out
-    out["ps_1g_fps"], out["accel_1g_fps2"] = _ps(model, one)
+    out["ps_1g_fps"] = one.ps_fps
+    out["accel_1g_fps2"] = G_FT * one.along_lbf / one.weight_lbf
     v = one.vt_fps
-    # sustained: bisect the total load factor between a trim that holds and one that fails
-    lo, hi = 1.0, None
-    n = 2.0
-    while hi is None and n <= n_max + 1.0:
-        p = _trim_total(model, mach, alt_ft, n)
-        if p is None or p.throttle_cmd > 1.0:
-            hi = n
-        else:
-            lo = n
-            n += 1.0
-    if hi is None:
-        out["n_sustained"] = min(lo, n_max)
+    top = _limit(model, mach, alt_ft, n_max, fcs_limiter)
+    if top is None:
+        return out
+    n_i = min(n_max, top.lift_lbf / top.weight_lbf)
+    out["n_instantaneous"] = n_i
+    out["itr_deg_s"] = math.degrees(G_FT * math.sqrt(max(n_i**2 - 1.0, 0.0)) / v)
+    # sustained: P_s = 0 on [1, n_i] (the total normal load factor)
+    hi = _pullup_near(model, mach, alt_ft, n_i, top if top.target_nlf <= n_i else None)
+    if n_i <= 1.0 or one.ps_fps < 0:
+        ns = 1.0
+    elif hi is not None and hi.ps_fps >= 0:
+        ns = n_i
     else:
+        lo_n, hi_n, guess = 1.0, n_i, one
         for _ in range(_BISECT):
-            mid = 0.5 * (lo + hi)
-            p = _trim_total(model, mach, alt_ft, mid)
-            lo, hi = (mid, hi) if p is not None else (lo, mid)
-        out["n_sustained"] = min(lo, n_max)
-    ns = out["n_sustained"]
-    out["str_deg_s"] = math.degrees(G_FT * math.sqrt(max(ns**2 - 1, 0.0)) / v)
-    if 0.5 * ns <= 1.0:  # the point mass holds 1 g there too
-        out["ps_half_fps"] = out["ps_1g_fps"]
-    else:
-        half = _trim_total(model, mach, alt_ft, 0.5 * ns)
-        if half is not None:
-            out["ps_half_fps"] = _ps(model, half)[0]
-    # instantaneous: the largest that trims (descending if need be), capped at n_max:
-    # stepped up by 0.5, then bisected between the last trim and the first failure
-    done = [one]
-
-    def trims(n: float) -> TrimPoint | None:
-        p = model.trim(mach, alt_ft, n)
-        if p is None and len(done) >= 2:
-            g = _descent_for(model, done[-2:], n, mach, alt_ft)
-            p = model.trim(mach, alt_ft, n, g) if g is not None and g < 0 else None
-        if p is not None:
-            done.append(p)
-        return p
-
-    good, bad = 1.0, None
-    n = 1.5
-    while bad is None and good < n_max:
-        if trims(min(n, n_max)) is None:
-            bad = min(n, n_max)
-        else:
-            good = min(n, n_max)
-            n += 0.5
-    if bad is not None:
-        for _ in range(6):
-            mid = 0.5 * (good + bad)
-            good, bad = (mid, bad) if trims(mid) is not None else (good, mid)
-    n_i = max(max(p.normal_load_factor for p in done if p.target_nlf <= good + 1e-9), ns)
-    out["n_instantaneous"] = min(n_i, n_max)
-    # the 6-DOF transient: full aft stick from the 1-g trim, FCS on, maximum power
-    step = pitch_step(model, mach, alt_ft, 4.0)
+            mid = 0.5 * (lo_n + hi_n)
+            p = _pullup_near(model, mach, alt_ft, mid, guess)
+            if p is not None and p.ps_fps >= 0:
+                lo_n, guess = mid, p
+            else:
+                hi_n = mid
+        ns = lo_n
+    out["n_sustained"] = ns
+    out["str_deg_s"] = math.degrees(G_FT * math.sqrt(max(ns**2 - 1.0, 0.0)) / v)
+    half = _pullup_near(model, mach, alt_ft, max(0.5 * ns, 1.0), one)
+    if half is not None:
+        out["ps_half_fps"] = half.ps_fps
+    # the 6-DOF transient: full aft stick from level 1 g, FCS on, maximum power
+    step = flights.pitch_step(model, mach, alt_ft, 4.0)
     if step is not None:
-        out["n_flown_peak"] = float(np.max(step[1]))
-    out["itr_deg_s"] = math.degrees(G_FT * math.sqrt(max(out["n_instantaneous"] ** 2 - 1, 0))
-                                    / v)
+        out["n_flown_peak"] = float(np.max(step[1][step[0] >= 0.25]))
     return out
 
 
-def jsbsim_max_mach(model: Model, alt_ft: float, lo: float = 0.6, hi: float = 2.2) -> float:
-    if model.trim(hi, alt_ft, 1.0) is not None:
-        return hi
+def jsbsim_max_mach(model: Model, alt_ft: float) -> tuple[float, bool]:
+    """(the largest Mach whose 1-g P_s at maximum power is not negative, bisected; whether
+    it is the range's end MAX_MACH_RANGE[1], i.e. a lower bound)."""
+    model.reload()
+
+    def level(m: float) -> bool:
+        p = model.pullup(m, alt_ft, n=1.0)
+        return p is not None and p.ps_fps >= 0.0
+
+    lo, hi = MAX_MACH_RANGE
+    if level(hi):
+        return hi, True
     for _ in range(_BISECT):
         mid = 0.5 * (lo + hi)
-        lo, hi = (mid, hi) if model.trim(mid, alt_ft, 1.0) is not None else (lo, mid)
-    return lo
+        lo, hi = (mid, hi) if level(mid) else (lo, mid)
+    return lo, False
 
 
 def point_condition(ac: Aircraft, mach: float, alt_ft: float) -> dict:
@@ -147,16 +135,19 @@ def point_condition(ac: Aircraft, mach: float, alt_ft: float) -> dict:
             "itr_deg_s": math.degrees(float(pp.turn_rate_instantaneous_rad_s))}
 
 
-def point_max_mach(ac: Aircraft, alt_ft: float, lo: float = 0.6) -> float:
+def point_max_mach(ac: Aircraft, alt_ft: float, lo: float = 0.6) -> tuple[float, bool]:
+    """(the point mass's largest Mach with P_s(1 g) >= 0, bisected; whether that is the
+    file's mach_max, the end of its tables: the aircraft may be faster, the file cannot
+    say)."""
     hi = ac.mach_max
     h = alt_ft * FT_M
     if float(point.level_forces(ac, h, hi * 0.9999, 1.0).specific_excess_power_mps) >= 0:
-        return hi
+        return hi, True
     for _ in range(40):
         mid = 0.5 * (lo + hi)
         ok = float(point.level_forces(ac, h, mid, 1.0).specific_excess_power_mps) >= 0
         lo, hi = (mid, hi) if ok else (lo, mid)
-    return lo
+    return lo, False
 
 
 QUANTITIES = (("n_sustained", "sustained load factor [g]"),
@@ -167,15 +158,18 @@ QUANTITIES = (("n_sustained", "sustained load factor [g]"),
               ("n_instantaneous", "instantaneous load factor [g]"),
               ("itr_deg_s", "instantaneous turn rate [deg/s]"),
               ("n_flown_peak", "peak load factor, full aft stick flown 4 s [g] (transient)"))
+#: The steady quantities (all but the flown transient).
+STEADY = {k for k, _ in QUANTITIES} - {"n_flown_peak"}
 
 
 def validate(model: Model, ac: Aircraft, machs=MACHS, alts=ALTS_FT,
              max_mach_alt_ft: float | None = 10000.0) -> list[dict]:
-    """Rows of (aircraft, condition, quantity, JSBSim, point mass, relative error)."""
+    """Rows of (aircraft, condition, quantity, JSBSim, point mass, relative error, note)."""
+    fcs_limiter = bool(flights.measure_limits(model)["fcs_limiter"])
     rows = []
     for h in alts:
         for m in machs:
-            j = jsbsim_condition(model, m, h, ac.load_factor_max)
+            j = jsbsim_condition(model, m, h, ac.load_factor_max, fcs_limiter)
             p = point_condition(ac, m, h)
             for key, label in QUANTITIES:
                 jv = j.get(key)
@@ -183,14 +177,26 @@ def validate(model: Model, ac: Aircraft, machs=MACHS, alts=ALTS_FT,
                 err = (pv - jv) / abs(jv) if jv not in (None, 0.0) else None
                 rows.append({"aircraft": ac.name, "mach": m, "altitude_ft": h,
                              "quantity": label, "jsbsim": jv, "point_mass": pv,
-                             "error": err})
+                             "error": err, "steady": key in STEADY})
     if max_mach_alt_ft is not None:
-        jv = jsbsim_max_mach(model, max_mach_alt_ft)
-        pv = point_max_mach(ac, max_mach_alt_ft)
+        jv, j_edge = jsbsim_max_mach(model, max_mach_alt_ft)
+        pv, p_edge = point_max_mach(ac, max_mach_alt_ft)
+        note = []
+        if j_edge:
+            note.append(f"JSBSim still level at M {jv:g} (the search's end)")
+        if p_edge:
+            note.append(f"point mass at its table's end (mach_max {pv:g})")
         rows.append({"aircraft": ac.name, "mach": None, "altitude_ft": max_mach_alt_ft,
                      "quantity": "maximum level Mach [-]", "jsbsim": jv, "point_mass": pv,
-                     "error": (pv - jv) / jv})
+                     "error": None if note else (pv - jv) / jv, "steady": True,
+                     "note": "; ".join(note)})
     return rows
+
+
+def within(rows: list[dict], tol: float = 0.03) -> tuple[int, int]:
+    """(steady rows within ``tol`` of JSBSim, steady rows with a JSBSim value)."""
+    steady = [r for r in rows if r["steady"] and r["jsbsim"] is not None]
+    return sum(r["error"] is not None and abs(r["error"]) <= tol for r in steady), len(steady)
 
 
 def markdown(rows: list[dict]) -> str:
@@ -201,7 +207,12 @@ def markdown(rows: list[dict]) -> str:
             return "—" if x is None or (isinstance(x, float) and not np.isfinite(x)) \
                 else f"{x:.3f}"
         err = "—" if r["error"] is None else f"{100 * r['error']:+.1f} %"
+        if r.get("note"):
+            err = r["note"]
         lines.append(f"| {r['aircraft']} | {r['altitude_ft']:,.0f} | "
                      f"{'—' if r['mach'] is None else r['mach']} | {r['quantity']} | "
                      f"{f(r['jsbsim'])} | {f(r['point_mass'])} | {err} |")
+    ok, n = within(rows)
+    lines.append("")
+    lines.append(f"Steady quantities within 3 % of JSBSim: {ok} of {n}.")
     return "\n".join(lines) + "\n"
