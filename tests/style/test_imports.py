@@ -1,8 +1,7 @@
 """Project imports sit at module level. The exceptions are deliberate and listed here: the
 command line imports every ``*_cmd`` module to build its parser, so a subcommand imports
 its heavy modules (rclpy, matplotlib, jsbsim, rosbags, pyarrow, the thesis tables) when it
-runs; and the JSBSim fit does not load jsbsim for one error class. A test checks that the
-command line's start-up indeed loads none of them.
+runs. A test checks that the command line's start-up indeed loads none of them.
 """
 
 from __future__ import annotations
@@ -33,7 +32,6 @@ LAZY = {
     ("agility_graph.cli", "agility_metrics.study.reduce"): "rosbags",
     ("agility_graph.cli", "agility_metrics.study.report"): "rosbags",
     ("agility_graph.cli", "agility_metrics.study.matrix"): "the thesis tables (parsed)",
-    ("agility_metrics.jsbsim_import.fit", "agility_metrics.jsbsim_import.fdm"): "jsbsim",
 }
 #: what the command line's start-up (import, parser) must not load
 HEAVY = ("rclpy", "agility_msgs", "matplotlib", "dask", "distributed", "jsbsim", "rosbags",
