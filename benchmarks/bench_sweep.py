@@ -4,9 +4,10 @@ Measures, in one run on this machine:
 
 * ``--designs`` (default 10,000) combat-cycle designs (Latin hypercube over thrust, wing
   area, weight and C_Lmax; point metrics too) on a LocalCluster of 1 and of 2 worker
-  processes: designs/s, and the scaling 2 workers / 1 worker (ideal 2x on two idle cores);
-* the serial run of one partition of the same designs in this process, just before each
-  cluster run, the anchor the cluster's rate is scaled by (cluster over serial designs/s);
+  processes, in ``--rounds`` interleaved rounds: designs/s, and the scaling 2 workers /
+  1 worker (ideal 2x on two idle cores);
+* a serial partition in this process in every round, the anchor the clusters' rates are
+  scaled by (cluster over serial designs/s);
 * ``--sobol`` base samples of a Sobol design over C_Lmax and n_max (the combat cycle and
   the point metrics; every design its own pair of scales), flown serially: designs/s,
   against the same design over thrust and wing area (the core's own per-aircraft scales);
@@ -22,7 +23,7 @@ A benchmark, not a test: ratios, no asserted times; other load on the machine lo
 every number (each line says the load average when it was measured).
 
 Run: ``tools/env.sh python benchmarks/bench_sweep.py [--designs N] [--batch N]
-[--sobol N] [--skip-study] [--repeats N]``.
+[--rounds N] [--sobol N] [--skip-study] [--repeats N]``.
 """
 
 from __future__ import annotations
@@ -43,7 +44,7 @@ from agility_metrics.sweep.spec import load_spec, parse_spec
 AGILITY = Path(__file__).resolve().parents[1] / "agility"
 
 
-def combat_cycle_spec(designs: int, batch: int):
+def combat_cycle_spec(designs: int, batch: int, seed: int = 1):
     return parse_spec({
         "name": "bench_combat_cycle", "aircraft": ["f99a"],
         "condition": {"mach": 0.5, "altitude_ft": 10000},
@@ -52,7 +53,7 @@ def combat_cycle_spec(designs: int, batch: int):
         "point_metrics": "all",
         "parameters": [{"name": n, "range": [0.9, 1.1]} for n in
                        ("thrust_scale", "wing_area_scale", "weight_scale", "cl_max_scale")],
-        "design": {"method": "latin_hypercube", "samples": designs, "seed": 1},
+        "design": {"method": "latin_hypercube", "samples": designs, "seed": seed},
         "run": {"batch_size": batch},
     }, "bench")
 
@@ -76,25 +77,12 @@ def _load() -> str:
     return f"load {os.getloadavg()[0]:.1f}"
 
 
-def _on_cluster(spec, out: Path, workers: int) -> tuple[float, float]:
-    """(designs/s of the sweep alone, wall including the cluster's start) on ``workers``."""
-    t0 = time.perf_counter()
-    client = local_client(workers)
-    try:
-        client.run(lambda: __import__("agility_metrics.sweep.tasks"))  # warm imports
-        res = run_sweep(spec, out, client=client, progress=False)
-    finally:
-        cluster = client.cluster
-        client.close()
-        cluster.close()
-    assert not res.failed, res.failed
-    return res.rate, time.perf_counter() - t0
-
-
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--designs", type=int, default=10_000, help="0: the study comparison only")
     ap.add_argument("--batch", type=int, default=250, help="designs per task")
+    ap.add_argument("--rounds", type=int, default=4,
+                    help="interleaved rounds of the 1- and 2-worker measurement")
     ap.add_argument("--skip-study", action="store_true")
     ap.add_argument("--repeats", type=int, default=3,
                     help="interleaved repetitions of the study comparison (medians)")
@@ -115,22 +103,48 @@ def main() -> int:
 
 
 def _designs(args, work: Path) -> None:
-    spec = combat_cycle_spec(args.designs, args.batch)
-    sample = combat_cycle_spec(args.batch, args.batch)
-    run_sweep(sample, work / "warm", progress=False)
-    rates = {}
+    """``--designs`` on 1 and on 2 workers, interleaved: both clusters are started once,
+    then ``--rounds`` rounds each fly designs/rounds fresh designs (a seed per round) on
+    both, in alternating order, each beside a serial partition in this process, so a load
+    that comes and goes falls on both. Rates: designs over the summed sweep times."""
+    t0 = time.perf_counter()
+    clients = {w: local_client(w) for w in (1, 2)}
+    for c in clients.values():
+        c.run(lambda: __import__("agility_metrics.sweep.tasks"))  # warm imports
+    start = time.perf_counter() - t0
+    per_round = -(-args.designs // args.rounds)
+    run_sweep(combat_cycle_spec(args.batch, args.batch), work / "warm", progress=False)
+    wall = {1: 0.0, 2: 0.0, "serial": 0.0}
+    done = {1: 0, 2: 0, "serial": 0}
+    loads = []
+    try:
+        for r in range(args.rounds):
+            spec = combat_cycle_spec(per_round, args.batch, seed=r + 1)
+            for w in ((1, 2) if r % 2 == 0 else (2, 1)):
+                res = run_sweep(spec, work / f"w{w}-{r}", client=clients[w], progress=False)
+                assert not res.failed, res.failed
+                wall[w] += res.wall_s
+                done[w] += res.designs
+            res = run_sweep(combat_cycle_spec(args.batch, args.batch, seed=100 + r),
+                            work / f"serial-{r}", progress=False)
+            wall["serial"] += res.wall_s
+            done["serial"] += res.designs
+            loads.append(os.getloadavg()[0])
+    finally:
+        for c in clients.values():
+            cluster = c.cluster
+            c.close()
+            cluster.close()
+    rate = {k: done[k] / wall[k] for k in wall}
+    load = f"load {min(loads):.1f}..{max(loads):.1f}"
+    print(f"combat-cycle designs, {args.rounds} interleaved rounds, {load}; both clusters "
+          f"started in {start:4.1f} s")
     for w in (1, 2):
-        # the anchor just before each cluster run: the load here changes by the minute
-        t0 = time.perf_counter()
-        run_sweep(sample, work / f"serial{w}", progress=False)
-        serial = args.batch / (time.perf_counter() - t0)
-        rate, wall = _on_cluster(spec, work / f"w{w}", w)
-        rates[w] = rate
-        print(f"LocalCluster {w} worker(s): {args.designs} combat-cycle designs, "
-              f"{rate:7.1f} designs/s = x{rate / serial:4.2f} serial in one process "
-              f"({serial:5.1f} designs/s, {args.batch} designs); {wall:6.1f} s with the "
-              f"cluster's start; {_load()}")
-    print(f"scaling 1 -> 2 workers: x{rates[2] / rates[1]:4.2f} (ideal x2.00)")
+        print(f"  LocalCluster {w} worker(s): {done[w]} designs, {rate[w]:7.1f} designs/s "
+              f"= x{rate[w] / rate['serial']:4.2f} serial in one process")
+    print(f"  serial in one process: {done['serial']} designs, {rate['serial']:7.1f} "
+          f"designs/s")
+    print(f"  scaling 1 -> 2 workers: x{rate[2] / rate[1]:4.2f} (ideal x2.00)")
 
 
 def _sobol(args, work: Path) -> None:
