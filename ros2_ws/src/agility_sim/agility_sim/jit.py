@@ -60,6 +60,10 @@ def cache_dir() -> pathlib.Path:
 
 
 CACHE_DIR = cache_dir()
+# The parallel kernels' OpenMP threads sleep between parallel regions instead of spinning
+# (the default spins for a while): on a machine shared with other work the spinning takes
+# the cores from it, for a few microseconds saved per region.
+os.environ.setdefault("OMP_WAIT_POLICY", "PASSIVE")
 numba.config.CACHE_DIR = str(CACHE_DIR)  # read by each cached kernel as it is defined
 
 #: a compiled kernel: no fast-math (IEEE operations in the order written), cached on disk;

@@ -144,9 +144,25 @@ def _stage_at(model, air, area, v, gam, psi, h, w, n, sb, cmu, smu):
 
 
 @kernel
+def air_of(model, s, d, i):
+    """The air data (model.air_at) of aircraft ``i`` of packed state ``s``: what a step
+    starts from and the outputs are made of."""
+    return air_at(model, s[_H, i], s[_V, i], s[_THROTTLE, i], s[_W, i], d[THRUST_SCALE, i],
+                  d[WING_AREA, i], True, d[CL_MAX_SCALE, i], d[N_MAX_SCALE, i])
+
+
+@kernel
 def step_one(model, s, c, d, i, dt, out):
     """Advance aircraft ``i`` of packed state ``s`` under packed commands ``c``; write its
     new state into ``out``."""
+    step_from(model, s, c, d, i, dt, out, air_of(model, s, d, i))
+
+
+@kernel
+def step_from(model, s, c, d, i, dt, out, air0):
+    """:func:`step_one` from the state's air data ``air0`` (:func:`air_of`); returns the air
+    data of the new state (the step ends with it), so that a loop of steps and outputs
+    evaluates it once."""
     tscale, area = d[THRUST_SCALE, i], d[WING_AREA, i]
     clscale, nscale = d[CL_MAX_SCALE, i], d[N_MAX_SCALE, i]
     v0, gam0, psi0, h0, w0 = s[_V, i], s[_GAMMA, i], s[_PSI, i], s[_H, i], s[_W, i]
@@ -158,7 +174,6 @@ def step_one(model, s, c, d, i, dt, out):
     sb_cmd, bad4 = finite_or(c[6, i], sb0)
     rejected = bad1 or bad2 or bad3 or bad4
 
-    air0 = air_at(model, h0, v0, thr0, w0, tscale, area, True, clscale, nscale)
     rho0, _, mach0, coef0, t0, _, _, limits0 = air0
     n_hi, n_lo, lift_lim = limits0
     qs0 = 0.5 * rho0 * v0 * v0 * area
@@ -207,8 +222,8 @@ def step_one(model, s, c, d, i, dt, out):
     w1 = w0 + sixth * (k1[6] + 2.0 * (k2[6] + k3[6]) + k4[6])
 
     # The load factor state stays within the available one at the new (q, M).
-    _, _, mach1, _, _, _, _, limits1 = air_at(model, h1, v1, thr1, w1, tscale, area, True,
-                                              clscale, nscale)
+    air1 = air_at(model, h1, v1, thr1, w1, tscale, area, True, clscale, nscale)
+    _, _, mach1, _, _, _, _, limits1 = air1
     n1 = fmin(fmax(n_in, limits1[1]), limits1[0])
 
     if rejected:
@@ -230,14 +245,14 @@ def step_one(model, s, c, d, i, dt, out):
             out[j, i] = s[j, i]
         out[_ROLL_RATE, i] = 0.0
         out[_N_RATE, i] = 0.0
-        return
+        return air0
     if (flags & FLAG_ENDED) != 0:  # a step that ends a run is not taken
         for j in range(16):
             out[j, i] = s[j, i]
         out[_ROLL_RATE, i] = 0.0
         out[_N_RATE, i] = 0.0
         out[_FLAGS, i] = flags
-        return
+        return air0
     out[_STEP, i] = s[_STEP, i] + 1.0
     out[_T, i] = (s[_STEP, i] + 1.0) * dt
     out[_V, i] = v1
@@ -254,6 +269,7 @@ def step_one(model, s, c, d, i, dt, out):
     out[_ROLL_RATE, i] = (bank1 - bank0) / dt
     out[_N_RATE, i] = (n1 - n0) / dt
     out[_FLAGS, i] = flags
+    return air1
 
 
 @kernel
@@ -282,12 +298,16 @@ N_OUTPUTS = 28
 def outputs_one(model, s, d, i, o):
     """Write the Outputs of aircraft ``i`` of packed state ``s`` into column ``i`` of
     ``o`` (28 rows in Outputs order)."""
+    outputs_from(model, s, d, i, o, air_of(model, s, d, i))
+
+
+@kernel
+def outputs_from(model, s, d, i, o, air):
+    """:func:`outputs_one` with the state's air data given (:func:`air_of`)."""
     area = d[WING_AREA, i]
     v, h, w, n = s[_V, i], s[_H, i], s[_W, i], s[_N, i]
     gam, phi, sb = s[_GAMMA, i], s[_BANK, i], s[_SPEEDBRAKE, i]
-    rho, _, mach, coef, t, fuel, _, limits = air_at(model, h, v, s[_THROTTLE, i], w,
-                                                    d[THRUST_SCALE, i], area, True,
-                                                    d[CL_MAX_SCALE, i], d[N_MAX_SCALE, i])
+    rho, _, mach, coef, t, fuel, _, limits = air
     q = 0.5 * rho * (v * v)
     a, _, _, lift, drag, _ = trim_at(coef[0], coef[2], coef[3], coef[4], q, n, w, sb, area, t,
                                      constant(model, NORMAL_FORCE) != 0.0, model,

@@ -16,7 +16,7 @@ from agility_sim import aerodynamics, atmosphere, eom, propulsion
 from agility_sim.aircraft import load_aircraft
 from agility_sim.jit import CACHE_DIR
 from agility_sim.maneuvers import build_maneuver, fly
-from agility_sim.maneuvers.runner import ManeuverRunner
+from agility_sim.maneuvers.runner import PARALLEL_MIN_FLIGHTS, ManeuverRunner
 from agility_sim.sim import PARALLEL_MIN_AIRCRAFT, Outputs, Simulation
 from agility_sim.state import make_commands
 
@@ -28,6 +28,8 @@ def warm() -> float:
     man = build_maneuver("combat_cycle", {"max_time_s": 0.1})
     fly(man, ac)
     fly(man, ac, mach=np.array([0.4, 0.5]), altitude_ft=np.array([1e4, 1e4]))
+    many = np.full(PARALLEL_MIN_FLIGHTS, 0.4)  # a batch flown on all cores
+    fly(man, ac, mach=many, altitude_ft=many * 25000.0)
     sim = Simulation(ac)
     for shape in ((), (2,), (PARALLEL_MIN_AIRCRAFT,)):
         state = sim.initial_state(np.full(shape, 3000.0), np.full(shape, 0.5))

@@ -16,14 +16,15 @@ aircraft.
 
 from __future__ import annotations
 
+import numba
 import numpy as np
 
 from agility_sim.aerodynamics import fmax, fmin
 from agility_sim.controls import clip
 from agility_sim.events import EventKind
-from agility_sim.jit import kernel
+from agility_sim.jit import kernel, parallel_kernel
 from agility_sim.maneuvers import laws as L
-from agility_sim.sim import N_OUTPUTS, Outputs, outputs_one, step_one
+from agility_sim.sim import N_OUTPUTS, Outputs, air_of, outputs_from, step_from
 from agility_sim.state import (
     FLAG_ENDED,
     NORMAL_G_ONSET,
@@ -310,42 +311,93 @@ def pilot_step(prog, o, start, seg0, prev, have_prev, segment, done, timers, mem
     return n_events
 
 
+def events_per_aircraft(prog) -> int:
+    """Event records one aircraft can make in a whole flight: at most a capture and a phase
+    change (or the end) per segment, or one limit or time-limit abort (segments only move
+    forward)."""
+    return 2 * prog[1].shape[0] + 1
+
+
+@kernel
+def _fly_one(model, design, dt, prog, state, o, start, seg0, prev, segment, done, timers,
+             memory, command_bank, cmd, max_time_s, end_step, history, k0, k_stop, events,
+             scratch, i):
+    """Aircraft ``i`` from loop count ``k0`` until it is done or the count ``k_stop``:
+    per count k the pilot at its outputs, then (unless it is done) the step and the outputs
+    of the new state into ``history[k - k0]``. ``events``: this aircraft's own record
+    buffer. Returns (the count it stopped at, its number of event records)."""
+    n_events = 0
+    k = k0
+    air = air_of(model, state, design, i)  # each state's air data is evaluated once
+    while k < k_stop:
+        n_events = pilot_one(prog, i, o, start, seg0, prev, k > 0, segment, done, timers,
+                             memory, command_bank, cmd, dt, max_time_s, k, events, n_events)
+        if done[i]:
+            if end_step[i] < 0:
+                end_step[i] = k
+            return k, n_events
+        for f in range(N_OUTPUTS):
+            prev[f, i] = o[f, i]
+        air = step_from(model, state, cmd, design, i, dt, scratch, air)
+        for f in range(16):
+            state[f, i] = scratch[f, i]
+        outputs_from(model, state, design, i, o, air)
+        for f in range(N_OUTPUTS):
+            history[k - k0, f, i] = o[f, i]
+        k += 1
+    return k, n_events
+
+
+@kernel
+def _chunk_end(o, done, history, k0, k_stop, max_steps, reached):
+    """After every aircraft flew its part of a chunk: the next count and whether the flight
+    is finished; the rows of the aircraft that were done before the chunk's end repeat their
+    last outputs (as if the batch had been stepped count by count)."""
+    n = o.shape[1]
+    all_done = True
+    k_end = k0
+    for i in range(n):
+        all_done = all_done and done[i]
+        k_end = max(k_end, reached[i])
+    if not all_done:
+        k_end = k_stop
+    for i in range(n):
+        for k in range(reached[i], k_end):
+            for f in range(N_OUTPUTS):
+                history[k - k0, f, i] = o[f, i]
+    return k_end, all_done or k_end > max_steps
+
+
 @kernel
 def fly_chunk(model, design, dt, prog, state, o, start, seg0, prev, segment, done, timers,
               memory, command_bank, cmd, max_time_s, end_step, history, k0, max_steps,
-              events, n_events, scratch):
+              events, n_events, scratch, reached):
     """Fly on from loop count ``k0`` (the outputs ``o`` are those of history row ``k0``):
     per count k the pilot at the outputs, then, unless every aircraft is done, the step and
-    the outputs of the new state into ``history[k - k0]`` (row k + 1 of the flight).
-    Aircraft that are done are no longer stepped (their outputs repeat). Returns (the next
-    count, finished, number of event records); returns early when ``history`` is full or
-    the event buffer could fill."""
-    n = o.shape[1]
-    k = k0
-    while k <= max_steps:
-        if k - k0 >= history.shape[0] or n_events > events.shape[0] - 4 * n:
-            return k, False, n_events
-        n_events = pilot_step(prog, o, start, seg0, prev, k > 0, segment, done, timers,
-                              memory, command_bank, cmd, dt, max_time_s, k, events, n_events)
-        all_done = True
-        for i in range(n):
-            if done[i] and end_step[i] < 0:
-                end_step[i] = k
-            all_done = all_done and done[i]
-        if all_done:
-            return k, True, n_events
-        for f in range(N_OUTPUTS):
-            for i in range(n):
-                prev[f, i] = o[f, i]
-        for i in range(n):
-            if not done[i]:
-                step_one(model, state, cmd, design, i, dt, scratch)
-                for f in range(16):
-                    state[f, i] = scratch[f, i]
-                outputs_one(model, state, design, i, o)
-        h = history[k - k0]
-        for f in range(N_OUTPUTS):
-            for i in range(n):
-                h[f, i] = o[f, i]
-        k += 1
-    return k, True, n_events
+    the outputs of the new state into ``history[k - k0]`` (row k + 1 of the flight), until
+    ``history`` is full. Each aircraft is flown on its own, its event records into
+    ``events[i]`` (``n_events[i]`` of them; sized by :func:`events_per_aircraft`); aircraft
+    that are done are no longer stepped (their outputs repeat). Returns (the next count,
+    finished)."""
+    k_stop = min(k0 + history.shape[0], max_steps + 1)
+    for i in range(o.shape[1]):
+        reached[i], n_events[i] = _fly_one(model, design, dt, prog, state, o, start, seg0,
+                                           prev, segment, done, timers, memory, command_bank,
+                                           cmd, max_time_s, end_step, history, k0, k_stop,
+                                           events[i], scratch, i)
+    return _chunk_end(o, done, history, k0, k_stop, max_steps, reached)
+
+
+@parallel_kernel
+def fly_chunk_parallel(model, design, dt, prog, state, o, start, seg0, prev, segment, done,
+                       timers, memory, command_bank, cmd, max_time_s, end_step, history, k0,
+                       max_steps, events, n_events, scratch, reached):
+    """:func:`fly_chunk` with the aircraft spread over the machine's cores (each is flown
+    on its own: the same numbers)."""
+    k_stop = min(k0 + history.shape[0], max_steps + 1)
+    for i in numba.prange(o.shape[1]):
+        reached[i], n_events[i] = _fly_one(model, design, dt, prog, state, o, start, seg0,
+                                           prev, segment, done, timers, memory, command_bank,
+                                           cmd, max_time_s, end_step, history, k0, k_stop,
+                                           events[i], scratch, i)
+    return _chunk_end(o, done, history, k0, k_stop, max_steps, reached)

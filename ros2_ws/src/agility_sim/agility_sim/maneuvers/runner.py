@@ -217,6 +217,14 @@ class FlightRun:
         return [e for e in self.events if e.index == i]
 
 
+#: batches of at least this many aircraft are flown on all cores (fly_chunk_parallel)
+PARALLEL_MIN_FLIGHTS = 16
+
+
+#: a flight's history is one array when its largest size (max_time_s) is at most this
+HISTORY_RESERVE_BYTES = 2 << 30
+
+
 def _chunk_rows(n: int) -> int:
     """History rows per compiled stretch: about 32 MB of outputs, 16..1024 rows."""
     return int(min(1024, max(16, (32 << 20) // (8 * N_OUTPUTS * n))))
@@ -243,26 +251,40 @@ def fly(maneuver: Maneuver, aircraft: Aircraft, dt_s: float = 0.01, mach=None,
     end_step = np.full(n, -1, dtype=np.int64)
     cmd = np.empty((7, n))
     scratch = np.empty_like(s)
-    records = np.empty((max(4096, 8 * n), pilot.EVENT_COLUMNS), dtype=np.int64)
+    records = np.empty((n, pilot.events_per_aircraft(runner.program), pilot.EVENT_COLUMNS),
+                       dtype=np.int64)
+    n_records = np.zeros(n, dtype=np.int64)
+    reached = np.zeros(n, dtype=np.int64)
+    chunk = pilot.fly_chunk_parallel if n >= PARALLEL_MIN_FLIGHTS else pilot.fly_chunk
     kept: list[np.ndarray] = []
+    # the history in one array when its largest size may be reserved (pages that are never
+    # written cost nothing), so that no chunk is copied; else chunk by chunk, joined at the end
+    whole = None
+    if (max_steps + 2) * N_OUTPUTS * n * 8 <= HISTORY_RESERVE_BYTES:
+        whole = np.empty((max_steps + 2, N_OUTPUTS, n))
+        whole[0] = o
     chunks = [o.copy()[None]]
     k, finished = 0, False
     while not finished:
-        hist = np.empty((_chunk_rows(n), N_OUTPUTS, n))
-        k_next, finished, n_ev = pilot.fly_chunk(
+        rows_k = _chunk_rows(n)
+        hist = (whole[k + 1:k + 1 + rows_k] if whole is not None
+                else np.empty((rows_k, N_OUTPUTS, n)))
+        k_next, finished = chunk(
             sim.model, design_p, sim.dt_s, runner.program, s, o, st["start"], st["seg0"],
             st["prev"], st["segment"], st["done"], st["timers"], st["memory"],
             st["command_bank"], cmd, float(maneuver.params["max_time_s"]), end_step, hist, k,
-            max_steps, records, 0, scratch)
-        chunks.append(hist[:k_next - k])
-        kept.append(records[:n_ev].copy())
+            max_steps, records, n_records, scratch, reached)
+        if whole is None:
+            chunks.append(hist[:k_next - k])
+        kept += [records[i, :n_records[i]].copy() for i in np.flatnonzero(n_records)]
         k = k_next
         if progress is not None:
             progress(min(k, max_steps), max_steps)
-    rows = np.concatenate(chunks)
+    rows = whole[:k + 1] if whole is not None else np.concatenate(chunks)
     end_step = np.where(end_step < 0, len(rows) - 1, end_step)
     times = rows[:, pilot.O_T, :]
-    events += runner.events(np.concatenate(kept), lambda r, i: times[r, i])
+    events += runner.events(np.concatenate(kept) if kept else records[0, :0],
+                            lambda r, i: times[r, i])
     history = {f: rows[:, j, :].reshape((len(rows),) + shape)
                for j, f in enumerate(Outputs._fields)}
     history["flags"] = history["flags"].astype(np.uint32)
