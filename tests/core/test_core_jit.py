@@ -71,3 +71,19 @@ def test_warm_start_loads_every_kernel_from_the_cache(tmp_path):
                            text=True, check=True).stdout.split() for _ in range(2)]
     assert [int(v) for v in runs[0]] == [2, 0]  # compiled and written
     assert [int(v) for v in runs[1]] == [0, 2]  # loaded
+
+
+@pytest.mark.slow
+def test_a_warm_flight_does_not_import_scipy_linalg():
+    """numba's BLAS probe (a scipy.linalg import, a third of a second of every command's
+    start-up) is skipped: no kernel uses np.dot or np.linalg. The second process runs warm."""
+    code = (
+        "import sys\n"
+        "from agility_sim.aircraft import load_aircraft\n"
+        "from agility_sim.maneuvers import build_maneuver, fly\n"
+        "fly(build_maneuver('loaded_roll'), load_aircraft('f99a'))\n"
+        "print('scipy.linalg' in sys.modules)\n"
+    )
+    runs = [subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                           check=True).stdout.split() for _ in range(2)]
+    assert runs[1] == ["False"]

@@ -59,6 +59,24 @@ def cache_dir() -> pathlib.Path:
     return path
 
 
+def _skip_blas_probe() -> None:
+    """When numba first loads its numpy implementations (at the first kernel a process
+    runs) it imports scipy.linalg, a third of a second, only to learn whether np.dot and
+    np.linalg may be compiled. No kernel here uses them, so the probe answers "no BLAS"
+    at once (a kernel that used them would fail to compile with the message below);
+    ``AGILITY_NUMBA_BLAS=1`` keeps numba's probe."""
+    if os.environ.get("AGILITY_NUMBA_BLAS") == "1":
+        return
+    import numba.np.linalg as numba_linalg
+
+    def no_blas() -> None:
+        raise ImportError("numba's BLAS is switched off by agility_sim.jit (its scipy.linalg "
+                          "import costs every command's start-up); set AGILITY_NUMBA_BLAS=1")
+
+    numba_linalg.ensure_blas = no_blas
+
+
+_skip_blas_probe()
 CACHE_DIR = cache_dir()
 # The parallel kernels' OpenMP threads sleep between parallel regions instead of spinning
 # (the default spins for a while): on a machine shared with other work the spinning takes
