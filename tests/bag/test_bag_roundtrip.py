@@ -1,6 +1,7 @@
 """Bag round trips: what the writer records is read back independently by rosbags
 (AnyReader, types from the embedded definitions) and by the mcap library (mcap_ros2
-decoder), for a unit-written bag, the graph's recorded bag and the committed reference bag.
+decoder), for a unit-written bag and the committed reference bag (the graph's recorded bag:
+tests/graph/test_graph_card.py).
 The writer's crash tolerance: a process killed while writing leaves every closed chunk
 readable."""
 
@@ -16,7 +17,8 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from support.graph import assert_history_equal, card_run, env
+from support.bag_readers import history_of, states_mcap, states_rosbags
+from support.graph import env
 
 pytestmark = [pytest.mark.graph, pytest.mark.slow]
 
@@ -130,51 +132,10 @@ def test_custom_data_in_metadata(unit_bag):
     assert open_bag(path).custom_data["agility.run_info"] == '{"x": 1}'
 
 
-def _states_rosbags(bag: Path) -> list:
-    from rosbags.highlevel import AnyReader
-
-    with AnyReader([bag]) as r:
-        conns = [c for c in r.connections if c.topic == "/agility/state"]
-        return [r.deserialize(raw, c.msgtype) for c, _, raw in r.messages(connections=conns)]
-
-
-def _states_mcap(bag: Path) -> list:
-    from mcap.reader import make_reader
-    from mcap_ros2.decoder import DecoderFactory
-
-    with next(bag.glob("*.mcap")).open("rb") as f:
-        reader = make_reader(f, decoder_factories=[DecoderFactory()])
-        return [m for _, _, _, m in reader.iter_decoded_messages(topics=["/agility/state"],
-                                                                 log_time_order=False)]
-
-
-def _history(states, index: int) -> dict:
-    from agility_sim.events import as_flown
-    from agility_sim.sim import Outputs
-
-    mine = as_flown([s for s in states if s.maneuver_index == index])
-    return {f: np.array([getattr(s, f) for s in mine],
-                        dtype=np.uint32 if f == "flags" else np.float64)
-            for f in Outputs._fields}
-
-
-@pytest.mark.parametrize("reader", [_states_rosbags, _states_mcap], ids=["rosbags", "mcap"])
-def test_graph_bag_read_independently(reader):
-    """The graph's recorded bag, read by either library, is the headless history."""
-    from support.graph import headless_of, library_card
-
-    result, bag = card_run()
-    assert result.ok
-    states = reader(bag)
-    for i, entry in enumerate(library_card()):
-        h, _, _ = headless_of(entry)
-        assert_history_equal(h, _history(states, i), f"{reader.__name__} {entry.name}")
-
-
-@pytest.mark.parametrize("reader", [_states_rosbags, _states_mcap], ids=["rosbags", "mcap"])
+@pytest.mark.parametrize("reader", [states_rosbags, states_mcap], ids=["rosbags", "mcap"])
 def test_reference_bag_read_independently(reader):
     states = reader(REFERENCE)
-    h = _history(states, 0)
+    h = history_of(states, 0)
     assert len(h["time_s"]) > 100 and np.all(np.diff(h["time_s"]) > 0)
 
 

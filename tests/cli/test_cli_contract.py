@@ -252,9 +252,11 @@ def _subcommands():
 
 
 def test_help_of_program_and_every_subcommand():
+    """The program's and fly's help through ./agility, every subcommand's in-process."""
     names = _subcommands()
     assert {"point", "fly"} <= set(names)
-    results = _run_all({"": ["--help"], **{n: [n, "--help"] for n in names}})
+    results = _run_all({"": ["--help"], "fly": ["fly", "--help"]})
+    results.update({n: _main([n, "--help"]) for n in names if n not in results})
     for name, (rc, out, err) in results.items():
         assert rc == 0, (name, err)
         assert "usage:" in out and "Traceback" not in err, name

@@ -53,9 +53,10 @@ def test_a_changed_kernel_source_changes_the_cache(monkeypatch, tmp_path):
 
 
 @pytest.mark.slow
-def test_warm_start_loads_every_kernel_from_the_cache(tmp_path):
-    """Two processes fly a maneuver with one cache directory: the second compiles nothing
-    (numba's dispatchers report cache hits only)."""
+def test_warm_start_loads_every_kernel_from_the_cache():
+    """Two processes fly a maneuver with the cache every command uses: the second compiles
+    nothing (numba's dispatchers report cache hits only). The first compiles only if the
+    cache is cold (after ``make setup``'s warm-up it is not: then it loads too)."""
     code = (
         "from agility_sim.aircraft import load_aircraft\n"
         "from agility_sim.maneuvers import build_maneuver, fly\n"
@@ -66,11 +67,13 @@ def test_warm_start_loads_every_kernel_from_the_cache(tmp_path):
         "print(sum(sum(x.stats.cache_misses.values()) for x in d),"
         " sum(sum(x.stats.cache_hits.values()) for x in d))\n"
     )
-    env = dict(os.environ, AGILITY_CACHE_DIR=str(tmp_path))
-    runs = [subprocess.run([sys.executable, "-c", code], env=env, capture_output=True,
-                           text=True, check=True).stdout.split() for _ in range(2)]
-    assert [int(v) for v in runs[0]] == [2, 0]  # compiled and written
-    assert [int(v) for v in runs[1]] == [0, 2]  # loaded
+    env = {k: v for k, v in os.environ.items() if k not in ("AGILITY_CACHE_DIR",
+                                                           "NUMBA_CACHE_DIR")}
+    runs = [[int(v) for v in subprocess.run([sys.executable, "-c", code], env=env,
+                                            capture_output=True, text=True,
+                                            check=True).stdout.split()] for _ in range(2)]
+    assert sum(runs[0]) == 2  # each kernel compiled and written, or loaded
+    assert runs[1] == [0, 2]  # loaded
 
 
 @pytest.mark.slow

@@ -12,6 +12,7 @@ import json
 
 import pytest
 from agility_sim.events import EventKind
+from support.bag_readers import history_of, states_mcap, states_rosbags
 from support.graph import (
     assert_history_equal,
     assert_metrics_agree,
@@ -137,3 +138,14 @@ def test_run_description_is_in_the_bag(run):
     assert info["maneuvers"][0]["params"]["max_time_s"] == 120.0
     assert info["software_version"].startswith("agility ")
     assert info["dt_s"] == 0.01 and info["mode"] == "lockstep"
+
+
+@pytest.mark.parametrize("reader", [states_rosbags, states_mcap], ids=["rosbags", "mcap"])
+def test_graph_bag_read_independently(run, reader):
+    """The card's recorded bag, read by either library, is the headless history."""
+    result, bag = run
+    assert result.ok
+    states = reader(bag)
+    for i, entry in enumerate(ENTRIES):
+        h, _, _ = headless_of(entry)
+        assert_history_equal(h, history_of(states, i), f"{reader.__name__} {entry.name}")

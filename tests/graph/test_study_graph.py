@@ -32,7 +32,8 @@ def graph_study(tmp_path_factory):
     out = tmp_path_factory.mktemp("graph_study")
     p = subprocess.run([str(AGILITY), "study", "--reduced", "--trajectories", "3",
                         "--no-metrics", "--runs", ",".join(RUNS), "--jobs", "2",
-                        "--out", str(out)], capture_output=True, text=True, timeout=600)
+                        "--no-charts", "--out", str(out)], capture_output=True, text=True,
+                       timeout=600)
     return out, p
 
 
@@ -57,3 +58,4 @@ def test_reduced_slice_through_the_graph(graph_study):
     cell = next(r for r in rows if r["key"] == "time" and r["column"] == "tw_w_fixed")
     assert float(cell["ours"]) < 0 and cell["sign_agrees"] == "1"
     assert json.loads((out / "summary.json").read_text())["runs"] == 2
+    assert not list(out.rglob("*.png"))  # --no-charts (the charts: test_study_charts.py)

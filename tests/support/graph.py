@@ -9,6 +9,7 @@ from __future__ import annotations
 import functools
 import math
 import os
+import subprocess
 import tempfile
 from pathlib import Path
 
@@ -99,6 +100,20 @@ def assert_history_equal(expected: dict, got: dict, what: str) -> None:
     assert len(got["time_s"]) == n, f"{what}: {len(got['time_s'])} states, headless {n}"
     for f, v in expected.items():
         assert np.array_equal(np.asarray(v), np.asarray(got[f])), f"{what}: {f} differs"
+
+
+def fly_process(bag: Path, maneuver: str, *extra: str) -> subprocess.Popen:
+    """``./agility fly MANEUVER --bag BAG --json EXTRA...`` started (its own session)."""
+    return subprocess.Popen([str(AGILITY), "fly", maneuver, "--bag", str(bag), "--json",
+                             *extra], stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                            text=True, env=env(), start_new_session=True)
+
+
+def recorded_history(bag: Path, recover: bool = False) -> dict:
+    """The state history of the first maneuver recorded in ``bag``."""
+    from agility_metrics.bag import open_bag, read_run
+
+    return read_run(open_bag(bag, recover=recover))[0].history
 
 
 def env() -> dict:

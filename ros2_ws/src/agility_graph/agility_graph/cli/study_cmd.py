@@ -37,6 +37,7 @@ def register(sub) -> None:
     p.add_argument("--no-metrics", action="store_true",
                    help="skip the metrics runs (trajectory tables only)")
     p.add_argument("--no-report", action="store_true", help="fly and record only")
+    p.add_argument("--no-charts", action="store_true", help="skip the PNG charts")
     p.add_argument("--rerun", action="store_true", help="fly again even if a run is finished")
     p.add_argument("--dt", type=float, default=0.01, help="integration step [s] (default 0.01)")
     p.set_defaults(func=run)
@@ -119,5 +120,5 @@ def run(args) -> int:
     sys.stderr.write("agility study: " + ", ".join(f"{v} {k}" for k, v in counts.items())
                      + "\n")
     if not args.no_report:
-        correlate(bags, out, ids={s.run_id for s in specs})
+        correlate(bags, out, charts=not args.no_charts, ids={s.run_id for s in specs})
     return 1 if failed else 0
