@@ -9,6 +9,9 @@ WS := ros2_ws
 WS_INPUTS := $(shell find $(WS)/src \( -name package.xml -o -name setup.py -o -name setup.cfg \
 	-o -name CMakeLists.txt -o -name '*.msg' -o -name '*.yaml' -o -path '*/resource/*' \) -type f)
 PYTEST_ARGS ?=
+# make test: two pytest-xdist workers, a module's tests on one (its fixtures built once);
+# XDIST= runs them in one process
+XDIST ?= -n 2 --dist loadscope
 
 .PHONY: help setup demo test test-fast lint bench clean
 
@@ -44,7 +47,7 @@ demo: setup  ## fly the standard card on the F-99A and print the metrics
 	./agility demo
 
 test: setup  ## run the whole test suite (graph, CLI and study runs included)
-	tools/env.sh python -m pytest -q $(PYTEST_ARGS) tests
+	tools/env.sh python -m pytest -q $(XDIST) $(PYTEST_ARGS) tests
 
 test-fast: setup  ## the fast subset (no node graph, no slow runs): under a minute
 	tools/env.sh python -m pytest -q -m "not slow and not graph" $(PYTEST_ARGS) tests
