@@ -208,3 +208,17 @@ def test_discovery_counts_follow_the_graph():
     counts = dict(x.split("=") for x in ms.params["expected_subscribers"])
     assert counts["/agility/event"] == "9"  # flight dynamics, metrics, recorder, launcher
     assert all(s.params["wait_for_go"] for s in specs)
+
+
+def test_state_row_equals_the_message(flown):
+    """The metric nodes' StateRow of the bytes: every field as rclpy reads the message."""
+    from agility_graph.convert import StateRow, state_bytes, state_row
+    from agility_msgs.msg import AircraftState
+
+    _, _, out, _ = flown
+    raw = state_bytes(out, 2, 77, 5_000_000_123)
+    msg = deserialize_message(raw, AircraftState)
+    row = state_row(serialize_message(msg))
+    assert (row.stamp_ns, row.maneuver_index, row.step) == (5_000_000_123, 2, 77)
+    for f in StateRow._fields[3:]:
+        assert getattr(row, f) == getattr(msg, f), f

@@ -91,6 +91,53 @@ def state_from_bytes(raw: bytes) -> StateIn:
                    np.array(v[4:], dtype=np.float64).reshape(len(Outputs._fields), 1))
 
 
+class StateRow(NamedTuple):
+    """An AircraftState as a row of values (the consumers that buffer the stream: the
+    metric nodes): its stamp [ns], maneuver index, step and the Outputs fields."""
+
+    stamp_ns: int
+    maneuver_index: int
+    step: int
+    time_s: float
+    north_m: float
+    east_m: float
+    altitude_m: float
+    true_airspeed_mps: float
+    calibrated_airspeed_mps: float
+    mach: float
+    dynamic_pressure_pa: float
+    flight_path_angle_rad: float
+    heading_rad: float
+    bank_angle_rad: float
+    roll_rate_rad_s: float
+    angle_of_attack_rad: float
+    pitch_angle_rad: float
+    load_factor: float
+    normal_load_factor: float
+    load_factor_rate_per_s: float
+    load_factor_available: float
+    lift_n: float
+    drag_n: float
+    thrust_n: float
+    weight_n: float
+    weight_rate_n_s: float
+    specific_energy_m: float
+    specific_excess_power_mps: float
+    throttle: float
+    speedbrake: float
+    flags: int
+
+
+if StateRow._fields[3:] != Outputs._fields:
+    raise ImportError("StateRow's fields are not the Outputs fields in order")
+
+
+def state_row(raw: bytes) -> StateRow:
+    """The StateRow of an AircraftState (CDR), exact."""
+    v, _ = _STATE.unpack(raw)
+    return StateRow(v[0] * 1_000_000_000 + v[1], *v[2:])
+
+
 def state_msg(out: Outputs, maneuver_index: int, step: int, stamp_ns: int) -> AircraftState:
     """An AircraftState message object (for tools and tests; the nodes send the bytes)."""
     return deserialize_message(state_bytes(out, maneuver_index, step, stamp_ns),
@@ -98,7 +145,8 @@ def state_msg(out: Outputs, maneuver_index: int, step: int, stamp_ns: int) -> Ai
 
 
 def history_from_msgs(msgs: Sequence) -> dict[str, np.ndarray]:
-    """A time history (Outputs field -> array) from AircraftState messages in step order."""
+    """A time history (Outputs field -> array) from AircraftState messages (or StateRows)
+    in step order."""
     hist = {f: np.fromiter((getattr(m, f) for m in msgs), dtype=np.float64, count=len(msgs))
             for f in FLOAT_FIELDS}
     hist["flags"] = np.fromiter((m.flags for m in msgs), dtype=np.uint32, count=len(msgs))

@@ -1,6 +1,7 @@
 """The live metric nodes: thin adapters over :func:`compute_maneuver_metrics`.
 
-Each node buffers the AircraftState stream and the ManeuverEvent stream of a maneuver and,
+Each node buffers the AircraftState stream (taken as CDR bytes, kept as
+:class:`agility_graph.convert.StateRow`) and the ManeuverEvent stream of a maneuver and,
 when the maneuver completes (END, ABORT or LIMIT), calls the same function that the headless
 run and offline reduction call, on the buffered arrays, and publishes the metrics of its family:
 one AgilityMetric each on ``/agility/metric`` and all of them together in one
@@ -28,13 +29,13 @@ from agility_metrics.maneuver_metrics import (
 )
 from agility_metrics.metrics.registry import CATCH_ALL as REGISTRY_CATCH_ALL
 from agility_metrics.metrics.registry import NODE_FAMILIES, REGISTRY, node_family
-from agility_msgs.msg import AgilityMetric, AgilityMetricArray, AircraftState, ManeuverEvent
+from agility_msgs.msg import AgilityMetric, AgilityMetricArray, ManeuverEvent
 from agility_sim.card import aircraft_from_info, card_from_info
 from agility_sim.errors import InputRangeError
 from agility_sim.events import as_flown, event_dicts, final_step, is_closing
 from std_msgs.msg import String
 
-from agility_graph.convert import history_from_msgs, metric_msg, ns_to_time, time_to_ns
+from agility_graph.convert import StateRow, history_from_msgs, metric_msg, ns_to_time, state_row
 from agility_graph.drain import take_pending
 from agility_graph.graph_node import GraphNode, run_node
 from agility_graph.qos import EVENT, METRIC, METRICS, RUN_INFO, STATE
@@ -66,7 +67,7 @@ class MetricNode(GraphNode):
         self.herbst_period_s = float(self.param("herbst_period_s", 0.1))
         self.metric_pub = self.pub(METRIC)
         self.array_pub = self.pub(METRICS)
-        self.state_sub = self.sub(STATE, self.on_state)
+        self.state_sub = self.sub(STATE, self.on_state, raw=True)  # CDR bytes: StateRows
         self.event_sub = self.sub(EVENT, self.on_event)
         self.sub(RUN_INFO, self.on_run_info)
         self.info: dict | None = None
@@ -91,11 +92,11 @@ class MetricNode(GraphNode):
         for i in list(self.ends):
             self.try_complete(i)
 
-    def on_state(self, msg: AircraftState) -> None:
-        for m in [msg, *take_pending(self.state_sub)]:
-            self.add_state(m)
+    def on_state(self, raw: bytes) -> None:
+        for r in [raw, *take_pending(self.state_sub)]:
+            self.add_state(state_row(r))
 
-    def add_state(self, m: AircraftState) -> None:
+    def add_state(self, m: StateRow) -> None:
         i = int(m.maneuver_index)
         if i in self.done or i in self.skipped:
             return
@@ -134,7 +135,7 @@ class MetricNode(GraphNode):
         self.next_herbst_s = t + self.herbst_period_s
         h = history_from_msgs(buf[-3:])
         values = herbst_point(h, -1)
-        stamp = buf[-1].header.stamp
+        stamp = ns_to_time(buf[-1].stamp_ns)
         for name, v in zip(HERBST_INSTANT, values, strict=True):
             units = REGISTRY[name].units
             m = AgilityMetric(name=name, value=float(v), units=units, valid=bool(v == v),
@@ -167,7 +168,7 @@ class MetricNode(GraphNode):
         results = compute_maneuver_metrics(name, history, event_dicts(self.events.get(i, [])),
                                            ctx)
         mine = [r for n, r in results.items() if family_of(n) == self.family]
-        stamp_ns = time_to_ns(buf[-1].header.stamp)
+        stamp_ns = buf[-1].stamp_ns
         msgs = [metric_msg(r, name, i, stamp_ns) for r in mine]
         for m in msgs:
             self.metric_pub.publish(m)
