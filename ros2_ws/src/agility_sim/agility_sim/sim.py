@@ -155,14 +155,20 @@ def air_of(model, s, d, i):
 def step_one(model, s, c, d, i, dt, out):
     """Advance aircraft ``i`` of packed state ``s`` under packed commands ``c``; write its
     new state into ``out``."""
-    step_from(model, s, c, d, i, dt, out, air_of(model, s, d, i))
+    step_from(model, s, c, d, i, dt, out, air_of(model, s, d, i), bank_trig(s, i))
 
 
 @kernel
-def step_from(model, s, c, d, i, dt, out, air0):
-    """:func:`step_one` from the state's air data ``air0`` (:func:`air_of`); returns the air
-    data of the new state (the step ends with it), so that a loop of steps and outputs
-    evaluates it once."""
+def bank_trig(s, i):
+    """(cos, sin) of the bank angle of aircraft ``i`` of packed state ``s``."""
+    return np.cos(s[_BANK, i]), np.sin(s[_BANK, i])
+
+
+@kernel
+def step_from(model, s, c, d, i, dt, out, air0, trig0):
+    """:func:`step_one` from the state's air data ``air0`` (:func:`air_of`) and bank cosine
+    and sine ``trig0`` (:func:`bank_trig`); returns both of the new state (the step ends
+    with them), so that a loop of steps and outputs evaluates each once."""
     tscale, area = d[THRUST_SCALE, i], d[WING_AREA, i]
     clscale, nscale = d[CL_MAX_SCALE, i], d[N_MAX_SCALE, i]
     v0, gam0, psi0, h0, w0 = s[_V, i], s[_GAMMA, i], s[_PSI, i], s[_H, i], s[_W, i]
@@ -197,7 +203,7 @@ def step_from(model, s, c, d, i, dt, out, air0):
     n_m = n0 + 0.5 * (n_in - n0)
     thr_m = thr0 + 0.5 * (thr1 - thr0)
     sb_m = sb0 + 0.5 * (sb1 - sb0)
-    cm0, sm0 = np.cos(bank0), np.sin(bank0)
+    cm0, sm0 = trig0
     cmm, smm = np.cos(bank_m), np.sin(bank_m)
     cm1, sm1 = np.cos(bank1), np.sin(bank1)
 
@@ -245,14 +251,14 @@ def step_from(model, s, c, d, i, dt, out, air0):
             out[j, i] = s[j, i]
         out[_ROLL_RATE, i] = 0.0
         out[_N_RATE, i] = 0.0
-        return air0
+        return air0, trig0
     if (flags & FLAG_ENDED) != 0:  # a step that ends a run is not taken
         for j in range(16):
             out[j, i] = s[j, i]
         out[_ROLL_RATE, i] = 0.0
         out[_N_RATE, i] = 0.0
         out[_FLAGS, i] = flags
-        return air0
+        return air0, trig0
     out[_STEP, i] = s[_STEP, i] + 1.0
     out[_T, i] = (s[_STEP, i] + 1.0) * dt
     out[_V, i] = v1
@@ -269,7 +275,7 @@ def step_from(model, s, c, d, i, dt, out, air0):
     out[_ROLL_RATE, i] = (bank1 - bank0) / dt
     out[_N_RATE, i] = (n1 - n0) / dt
     out[_FLAGS, i] = flags
-    return air1
+    return air1, (cm1, sm1)
 
 
 @kernel

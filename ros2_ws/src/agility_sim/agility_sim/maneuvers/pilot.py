@@ -24,7 +24,7 @@ from agility_sim.controls import clip
 from agility_sim.events import EventKind
 from agility_sim.jit import kernel, parallel_kernel
 from agility_sim.maneuvers import laws as L
-from agility_sim.sim import N_OUTPUTS, Outputs, air_of, outputs_from, step_from
+from agility_sim.sim import N_OUTPUTS, Outputs, air_of, bank_trig, outputs_from, step_from
 from agility_sim.state import (
     FLAG_ENDED,
     NORMAL_G_ONSET,
@@ -328,7 +328,8 @@ def _fly_one(model, design, dt, prog, state, o, start, seg0, prev, segment, done
     buffer. Returns (the count it stopped at, its number of event records)."""
     n_events = 0
     k = k0
-    air = air_of(model, state, design, i)  # each state's air data is evaluated once
+    # each state's air data and bank cosine and sine are evaluated once
+    air, trig = air_of(model, state, design, i), bank_trig(state, i)
     while k < k_stop:
         n_events = pilot_one(prog, i, o, start, seg0, prev, k > 0, segment, done, timers,
                              memory, command_bank, cmd, dt, max_time_s, k, events, n_events)
@@ -338,7 +339,7 @@ def _fly_one(model, design, dt, prog, state, o, start, seg0, prev, segment, done
             return k, n_events
         for f in range(N_OUTPUTS):
             prev[f, i] = o[f, i]
-        air = step_from(model, state, cmd, design, i, dt, scratch, air)
+        air, trig = step_from(model, state, cmd, design, i, dt, scratch, air, trig)
         for f in range(16):
             state[f, i] = scratch[f, i]
         outputs_from(model, state, design, i, o, air)

@@ -10,6 +10,7 @@ import math
 from dataclasses import dataclass
 from typing import NamedTuple
 
+import numba
 import numpy as np
 
 from agility_sim.aircraft import Aircraft
@@ -225,6 +226,19 @@ PARALLEL_MIN_FLIGHTS = 16
 HISTORY_RESERVE_BYTES = 2 << 30
 
 
+def run_chunk(chunk, *args):
+    """``chunk(*args)``; the parallel one hands the aircraft to the cores 8 at a time, in
+    turn (dynamically: aircraft of one batch fly for very different times), 8 being the
+    float64s of a cache line (a thread writes whole lines of the history)."""
+    if chunk is not pilot.fly_chunk_parallel:
+        return chunk(*args)
+    before = numba.set_parallel_chunksize(8)
+    try:
+        return chunk(*args)
+    finally:
+        numba.set_parallel_chunksize(before)
+
+
 def _chunk_rows(n: int) -> int:
     """History rows per compiled stretch: about 32 MB of outputs, 16..1024 rows."""
     return int(min(1024, max(16, (32 << 20) // (8 * N_OUTPUTS * n))))
@@ -269,7 +283,7 @@ def fly(maneuver: Maneuver, aircraft: Aircraft, dt_s: float = 0.01, mach=None,
         rows_k = _chunk_rows(n)
         hist = (whole[k + 1:k + 1 + rows_k] if whole is not None
                 else np.empty((rows_k, N_OUTPUTS, n)))
-        k_next, finished = chunk(
+        k_next, finished = run_chunk(chunk,
             sim.model, design_p, sim.dt_s, runner.program, s, o, st["start"], st["seg0"],
             st["prev"], st["segment"], st["done"], st["timers"], st["memory"],
             st["command_bank"], cmd, float(maneuver.params["max_time_s"]), end_step, hist, k,
