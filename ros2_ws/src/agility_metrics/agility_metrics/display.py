@@ -14,6 +14,7 @@ import math
 from agility_sim.units import DEG_RAD, FT_M, KT_MPS, PSF_PA
 
 from agility_metrics.metrics.registry import REGISTRY
+from agility_metrics.trajectory import OUTPUT_LABELS
 
 #: SI unit -> (display unit, factor): SI value x factor = display value
 UNITS: dict[str, tuple[str, float]] = {
@@ -43,9 +44,9 @@ def metric_factor(name: str, units: str) -> tuple[float, str]:
 
 
 def label(name: str) -> str:
-    """The display name of a metric (its key when it has no registry row)."""
+    """The display name of a metric or a trajectory output (its key when it has neither)."""
     spec = REGISTRY.get(name)
-    return spec.label if spec is not None else name
+    return spec.label if spec is not None else OUTPUT_LABELS.get(name, name)
 
 
 def display(name: str, value: float, units: str) -> tuple[float, str]:

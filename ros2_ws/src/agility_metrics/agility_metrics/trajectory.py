@@ -11,6 +11,18 @@ from collections.abc import Mapping
 
 import numpy as np
 
+#: display names of the outputs (what a person reads; the key keeps its SI unit suffix)
+OUTPUT_LABELS: dict[str, str] = {
+    "time_s": "time", "mach": "Mach", "altitude_m": "altitude",
+    "true_airspeed_mps": "true airspeed", "flight_path_angle_rad": "flight-path angle",
+    "heading_change_rad": "heading change", "turn_rate_rad_s": "mean turn rate",
+    "downrange_m": "downrange distance", "radial_distance_m": "radial distance",
+    "energy_ratio": "energy ratio h_e/h_e0", "altitude_change_max_m": "largest altitude change",
+    "time_mid_s": "time to the loop's top", "altitude_mid_m": "altitude at the loop's top",
+    "mach_mid": "Mach at the loop's top", "downrange_mid_m": "downrange at the loop's top",
+    "energy_ratio_mid": "energy ratio at the loop's top",
+}
+
 
 def trajectory_outputs(h: Mapping[str, np.ndarray]) -> dict[str, float]:
     """End-point outputs relative to the start: distances, Mach, gamma, time, energy ratio.
