@@ -86,7 +86,7 @@ def bench_fly(n: int, repeats: int) -> tuple[float, int]:
     alt = 10000.0 if n == 1 else rng.uniform(5000.0, 20000.0, n)
     holder = {}
     # load the kernels of this batch size first (the parallel ones from 16 aircraft)
-    fly(build_maneuver("combat_cycle", {"max_time_s": 0.05}), ac, mach=mach, altitude_ft=alt)
+    fly(build_maneuver("combat_cycle", {"max_time_s": 0.1}), ac, mach=mach, altitude_ft=alt)
 
     def go():
         holder["run"] = fly(man, ac, mach=mach, altitude_ft=alt)
